@@ -60,10 +60,9 @@ module nlcwfs_cmul3 #(
 
   // ---- valid, Latency registers ----
   logic [Latency-1:0] valid_q;
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) valid_q <= '0;
-    else valid_q <= {valid_q[Latency-2:0], valid_i};
-  end
+  nlcwfs_valid_pipe #(.Depth(Latency)) u_valid (
+    .clk_i(clk_i), .rst_ni(rst_ni), .valid_i(valid_i), .valid_o(valid_q)
+  );
   assign valid_o = valid_q[Latency-1];
 
   // ---- stage 1: operands and pre-sums ----

@@ -73,13 +73,9 @@ module nlcwfs_sqrt_amp #(
 
   // ------------------------------------------------------------ valid ----
   logic [Latency-1:0] valid_q;  // valid_q[k]: the word that came in k + 1 clocks ago
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      valid_q <= '0;
-    end else begin
-      valid_q <= {valid_q[Latency-2:0], valid_i};
-    end
-  end
+  nlcwfs_valid_pipe #(.Depth(Latency)) u_valid (
+    .clk_i(clk_i), .rst_ni(rst_ni), .valid_i(valid_i), .valid_o(valid_q)
+  );
 
   // --------------------------------------------------- root, 1 bit/stage ----
   // Stage j (1..RootBits) registers root_q[j] (j bits, zero-extended) and,

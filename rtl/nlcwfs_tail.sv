@@ -30,7 +30,7 @@
 //   k = N+4           squares summed into the metric (visible at t+N+5)
 //   k = 2N+3          the rotation result negated back if flipped
 //   k = 2N+4          the two AP_RND_CONV / AP_SAT conversions into Data
-//                     (nlcwfs_round_sat) and the mode select: y_o, valid_o,
+//                     (nlcwfs_round_sat_c) and the mode select: y_o, valid_o,
 //                     sat_cnt_o
 // Latency = 2 N + 4 = hls::Params::kTailLatency + 1 (the C model's tail
 // output register) in every mode. The metric holds the pass's sum from N + 5
@@ -108,13 +108,9 @@ module nlcwfs_tail #(
   // ------------------------------------------------- per-sample control ----
   // valid_q[k-1]: valid of the sample in stage k (visible in cycle t + k).
   logic [Latency-1:0] valid_q;
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      valid_q <= '0;
-    end else begin
-      valid_q <= {valid_q[Latency-2:0], valid_i};
-    end
-  end
+  nlcwfs_valid_pipe #(.Depth(Latency)) u_valid (
+    .clk_i(clk_i), .rst_ni(rst_ni), .valid_i(valid_i), .valid_o(valid_q)
+  );
 
   // rep: replace inside the window; sup: support. Sampled with the sample.
   logic in_window, rep, sup;
@@ -351,26 +347,9 @@ module nlcwfs_tail #(
 
   // --------------------------------------- conversion, select, output ----
   logic [DataW-1:0] rot_re, rot_im;
-  logic             sat_re, sat_im;
-  nlcwfs_round_sat #(
-    .InW   (Wr),
-    .Drop  (RotDrop),
-    .OutW  (DataW),
-    .Signed(1'b1)
-  ) u_round_re (
-    .x_i  (xs_q),
-    .y_o  (rot_re),
-    .sat_o(sat_re)
-  );
-  nlcwfs_round_sat #(
-    .InW   (Wr),
-    .Drop  (RotDrop),
-    .OutW  (DataW),
-    .Signed(1'b1)
-  ) u_round_im (
-    .x_i  (ys_q),
-    .y_o  (rot_im),
-    .sat_o(sat_im)
+  logic [1:0]       sat_rot;
+  nlcwfs_round_sat_c #(.InW(Wr), .Drop(RotDrop), .OutW(DataW), .Signed(1'b1)) u_round (
+    .x_re_i(xs_q), .x_im_i(ys_q), .y_re_o(rot_re), .y_im_o(rot_im), .sat_cnt_o(sat_rot)
   );
 
   logic [DataW-1:0] y_re_q, y_im_q;
@@ -391,7 +370,7 @@ module nlcwfs_tail #(
     if (!rst_ni) begin
       sat_cnt_q <= '0;
     end else begin
-      sat_cnt_q <= (valid_q[Latency-2] && rep_out) ? {1'b0, sat_re} + {1'b0, sat_im} : 2'd0;
+      sat_cnt_q <= (valid_q[Latency-2] && rep_out) ? sat_rot : 2'd0;
     end
   end
 

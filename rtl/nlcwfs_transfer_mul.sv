@@ -154,12 +154,9 @@ module nlcwfs_transfer_mul #(
   );
 
   logic [DataW-1:0] q_re, q_im;
-  logic             s_re, s_im;
-  nlcwfs_round_sat #(.InW(ProdW), .Drop(Drop), .OutW(DataW), .Signed(1'b1)) u_q_re (
-    .x_i(p_re), .y_o(q_re), .sat_o(s_re)
-  );
-  nlcwfs_round_sat #(.InW(ProdW), .Drop(Drop), .OutW(DataW), .Signed(1'b1)) u_q_im (
-    .x_i(p_im), .y_o(q_im), .sat_o(s_im)
+  logic [1:0]       q_sat;
+  nlcwfs_round_sat_c #(.InW(ProdW), .Drop(Drop), .OutW(DataW), .Signed(1'b1)) u_q (
+    .x_re_i(p_re), .x_im_i(p_im), .y_re_o(q_re), .y_im_o(q_im), .sat_cnt_o(q_sat)
   );
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -172,7 +169,7 @@ module nlcwfs_transfer_mul #(
       valid_o   <= v_mul;
       y_re_o    <= q_re;
       y_im_o    <= q_im;
-      sat_cnt_o <= v_mul ? 2'({1'b0, s_re} + {1'b0, s_im}) : 2'd0;
+      sat_cnt_o <= v_mul ? q_sat : 2'd0;
     end
   end
 endmodule
