@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The sanitizer job: the fixed, hls and model tests built with AddressSanitizer
 # and UndefinedBehaviorSanitizer, no recovery (the first report fails the
-# test), RelWithDebInfo, in build-asan/. Only what those labels need is built
+# test), at -O1 with line tables only (-g1: file and line in the reports; a
+# full -O2 -g build of the template-heavy fixed tests takes several times
+# longer to compile), in build-asan/. Only what those labels need is built
 # (no benches, no Verilator models, no width-sweep kernel instances), so the
 # job fits CI's budget; scripts/test.sh runs it after the main tests and
 # docs/usage.md says what it costs.
@@ -10,10 +12,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${NLCWFS_ASAN_BUILD_DIR:-$root/build-asan}
 labels="fixed|hls|model"  # the target nlcwfs_tests_sanitized builds these (tests/CMakeLists.txt)
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+flags="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
 start=$(date +%s)
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNLCWFS_VERILATOR=OFF -DNLCWFS_BUILD_BENCH=OFF \
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None -DNLCWFS_VERILATOR=OFF -DNLCWFS_BUILD_BENCH=OFF \
   -DNLCWFS_SWEEP_INSTANCES=OFF -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   > /dev/null
 cmake --build "$build" -j "$(nproc)" --target nlcwfs_tests_sanitized

@@ -1,6 +1,6 @@
 # The FFT / transfer-multiply / IFFT datapath (rtl/nlcwfs_cmul3.sv,
 # nlcwfs_sdf_dif.sv, nlcwfs_sdf_dit.sv, nlcwfs_fft_dif.sv, nlcwfs_ifft_dit.sv,
-# nlcwfs_transfer_mul.sv, nlcwfs_twiddle_rom.sv, nlcwfs_delay.sv) bit-exact
+# nlcwfs_transfer_mul.sv, nlcwfs_twiddle_rom.sv, nlcwfs_round_sat_c.sv, nlcwfs_valid_pipe.sv) bit-exact
 # against the C model's stage classes (hls/fft.hpp) and primitives
 # (fixedpoint/complex.hpp, quantise.hpp), cycle by cycle:
 #   tb_sdf_stage     single SDF stages at N = 32 (L = 16, 4, 2, 1), growing or not
