@@ -3,15 +3,19 @@
 #include "model/metrics.hpp"
 #include "model/pupil.hpp"
 #include "model/unwrap.hpp"
+#include "model/unwrap_cuts.hpp"
 
 namespace nlcwfs {
 
-Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth) {
+Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth,
+                           Unwrapper unwrapper, int max_cut_length) {
   const Mask pupil = circular_mask(setup.grid, setup.diameter);
   const Mask inner = inner_pupil(setup.grid, setup.diameter);
   const double lambda = setup.grid.wavelength;
   Score s;
-  s.unwrapped_phase = unwrap_weighted(result.phase, pupil);
+  s.unwrapped_phase = unwrapper == Unwrapper::branch_cuts
+                          ? unwrap_cuts(result.phase, pupil, 1e-3, nullptr, max_cut_length)
+                          : unwrap_weighted(result.phase, pupil);
   s.rms_wfe_nm = rad_to_nm(rms_piston_removed(s.unwrapped_phase, truth.true_phase, inner), lambda);
   s.rms_wfe_wrapped_nm = rad_to_nm(rms_wrapped_piston_removed(result.phase, truth.true_phase, inner), lambda);
   s.strehl = field_strehl(truth.true_field, result.field, pupil);

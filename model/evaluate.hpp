@@ -1,11 +1,16 @@
 // Scores a reconstruction against the truth with the paper's metrics: RMS
 // residual wavefront over the inner 95% of the pupil, piston removed, from
-// the least-squares unwrapped phase (weighted by the pupil mask) and from the
-// wrapped phase difference; the field-estimated Strehl; iterations; time.
+// the unwrapped phase and from the wrapped phase difference; the
+// field-estimated Strehl; iterations; time.
+// The unwrapper is, by default, least squares with short branch cuts between
+// residues (model/unwrap_cuts.hpp; docs/results.md, "Unwrapping": the plain
+// least squares weighted by the pupil mask breaks 3 of 100 paper screens at
+// K = 1); the plain one stays available.
 #pragma once
 
 #include "model/gs.hpp"
 #include "model/measurement.hpp"
+#include "model/unwrap_cuts.hpp"
 
 namespace nlcwfs {
 
@@ -20,6 +25,12 @@ struct Score {
   Image residual_phase;           // unwrapped - truth, piston removed over the inner pupil, rad (0 outside)
 };
 
-Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth);
+// The unwrapper behind the paper's metric (model/unwrap, model/unwrap_cuts).
+enum class Unwrapper { least_squares, branch_cuts };
+
+// max_cut_length applies to branch_cuts only (model/unwrap_cuts.hpp).
+Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth,
+                           Unwrapper unwrapper = Unwrapper::branch_cuts,
+                           int max_cut_length = kDefaultMaxCutLength);
 
 }  // namespace nlcwfs

@@ -128,25 +128,32 @@ Image unwrap_dct(const Image& wrapped) {
   return phi;
 }
 
-Image unwrap_weighted(const Image& wrapped, const Mask& mask, double tol, int max_iter, UnwrapStats* stats) {
-  check_size(wrapped, "unwrap_weighted");
+namespace {
+
+// The checks both weighted solvers share; `who` names the caller.
+void check_weighted_inputs(const Image& wrapped, const Mask& mask, double tol, int max_iter, const char* who) {
+  const std::string w(who);
+  check_size(wrapped, who);
   if (mask.rows() != wrapped.rows() || mask.cols() != wrapped.cols())
-    throw std::invalid_argument("unwrap_weighted: mask is " + std::to_string(mask.rows()) + " x " +
+    throw std::invalid_argument(w + ": mask is " + std::to_string(mask.rows()) + " x " +
                                 std::to_string(mask.cols()) + ", phase is " + shape(wrapped) +
                                 ": shapes must match");
-  const long n_in = mask.count();
-  if (n_in == 0) throw std::invalid_argument("unwrap_weighted: mask has 0 pixels set: needs at least 1");
+  if (mask.count() == 0) throw std::invalid_argument(w + ": mask has 0 pixels set: needs at least 1");
   if (!(tol >= 0.0) || !std::isfinite(tol))
-    throw std::invalid_argument("unwrap_weighted: tol = " + std::to_string(tol) + ": must be finite and >= 0");
-  if (max_iter < 1)
-    throw std::invalid_argument("unwrap_weighted: max_iter = " + std::to_string(max_iter) + ": must be >= 1");
+    throw std::invalid_argument(w + ": tol = " + std::to_string(tol) + ": must be finite and >= 0");
+  if (max_iter < 1) throw std::invalid_argument(w + ": max_iter = " + std::to_string(max_iter) + ": must be >= 1");
   // Only the pixels in the mask must be finite: outside it the data are ignored.
   for (Eigen::Index r = 0; r < wrapped.rows(); ++r)
     for (Eigen::Index c = 0; c < wrapped.cols(); ++c)
       if (mask(r, c) && !std::isfinite(wrapped(r, c)))
-        throw std::invalid_argument("unwrap_weighted: phase(" + std::to_string(r) + ", " + std::to_string(c) +
-                                    ") = " + std::to_string(wrapped(r, c)) + " inside the mask: must be finite");
+        throw std::invalid_argument(w + ": phase(" + std::to_string(r) + ", " + std::to_string(c) + ") = " +
+                                    std::to_string(wrapped(r, c)) + " inside the mask: must be finite");
+}
 
+}  // namespace
+
+Image unwrap_weighted(const Image& wrapped, const Mask& mask, double tol, int max_iter, UnwrapStats* stats) {
+  check_weighted_inputs(wrapped, mask, tol, max_iter, "unwrap_weighted");
   const Eigen::Index R = wrapped.rows(), C = wrapped.cols();
   // A difference counts only when both of its pixels are in the mask.
   Image wx = Image::Zero(R, C), wy = Image::Zero(R, C);
@@ -155,6 +162,26 @@ Image unwrap_weighted(const Image& wrapped, const Mask& mask, double tol, int ma
       if (c + 1 < C && mask(r, c) && mask(r, c + 1)) wx(r, c) = 1.0;
       if (r + 1 < R && mask(r, c) && mask(r + 1, c)) wy(r, c) = 1.0;
     }
+  return unwrap_weighted_edges(wrapped, mask, wx, wy, tol, max_iter, stats);
+}
+
+Image unwrap_weighted_edges(const Image& wrapped, const Mask& mask, const Image& wx, const Image& wy, double tol,
+                            int max_iter, UnwrapStats* stats) {
+  check_weighted_inputs(wrapped, mask, tol, max_iter, "unwrap_weighted_edges");
+  const Eigen::Index R = wrapped.rows(), C = wrapped.cols();
+  if (wx.rows() != R || wx.cols() != C || wy.rows() != R || wy.cols() != C)
+    throw std::invalid_argument("unwrap_weighted_edges: phase is " + shape(wrapped) + ", weights " + shape(wx) +
+                                " and " + shape(wy) + ": shapes must match");
+  if (!wx.allFinite() || !wy.allFinite() || !(wx >= 0.0).all() || !(wy >= 0.0).all())
+    throw std::invalid_argument("unwrap_weighted_edges: weights must be finite and >= 0");
+  for (Eigen::Index r = 0; r < R; ++r)
+    for (Eigen::Index c = 0; c < C; ++c) {
+      const bool in_x = c + 1 < C && mask(r, c) && mask(r, c + 1), in_y = r + 1 < R && mask(r, c) && mask(r + 1, c);
+      if ((!in_x && wx(r, c) != 0.0) || (!in_y && wy(r, c) != 0.0))
+        throw std::invalid_argument("unwrap_weighted_edges: weight at (" + std::to_string(r) + ", " +
+                                    std::to_string(c) + ") on an edge that leaves the mask: must be 0");
+    }
+  const long n_in = mask.count();
   // Data outside the mask never enter (all its weights are 0), but 0 * NaN
   // would; feed zeros there.
   const Image data = mask.select(wrapped, 0.0);

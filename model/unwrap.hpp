@@ -28,4 +28,12 @@ struct UnwrapStats {
 Image unwrap_weighted(const Image& wrapped, const Mask& mask, double tol = 1e-12, int max_iter = 500,
                       UnwrapStats* stats = nullptr);
 
+// The same solver with given edge weights: wx(r, c) weighs the difference
+// between pixels (r, c) and (r, c + 1), wy(r, c) the one between (r, c) and
+// (r + 1, c); weights must be >= 0 and 0 wherever an end of the edge is
+// outside the mask (unwrap_weighted uses 1 on every edge inside it). The
+// result is zero-mean over the mask, 0 outside.
+Image unwrap_weighted_edges(const Image& wrapped, const Mask& mask, const Image& wx, const Image& wy,
+                            double tol = 1e-12, int max_iter = 500, UnwrapStats* stats = nullptr);
+
 }  // namespace nlcwfs

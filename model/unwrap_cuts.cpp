@@ -1,0 +1,191 @@
+// Branch cuts between residues, then the edge-weighted least-squares solve of
+// model/unwrap (see unwrap_cuts.hpp for why and how the cuts are chosen).
+//
+// Geometry: loop (r, c) is the 2 x 2 block of pixels with top-left (r, c).
+// Moving from loop (r, c) to loop (r, c + 1) crosses the difference between
+// pixels (r, c + 1) and (r + 1, c + 1), which is wy(r, c + 1); moving from
+// loop (r, c) to loop (r + 1, c) crosses the one between (r + 1, c) and
+// (r + 1, c + 1), which is wx(r + 1, c).
+#include "model/unwrap_cuts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>  // std::labs
+#include <deque>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "model/constants.hpp"
+
+namespace nlcwfs {
+
+Eigen::ArrayXXi residues(const Image& wrapped, const Mask& mask) {
+  if (mask.rows() != wrapped.rows() || mask.cols() != wrapped.cols())
+    throw std::invalid_argument("residues: mask is " + std::to_string(mask.rows()) + " x " +
+                                std::to_string(mask.cols()) + ", phase is " + std::to_string(wrapped.rows()) +
+                                " x " + std::to_string(wrapped.cols()) + ": shapes must match");
+  const Eigen::Index R = wrapped.rows(), C = wrapped.cols();
+  Eigen::ArrayXXi q = Eigen::ArrayXXi::Zero(std::max<Eigen::Index>(R - 1, 0), std::max<Eigen::Index>(C - 1, 0));
+  for (Eigen::Index r = 0; r + 1 < R; ++r)
+    for (Eigen::Index c = 0; c + 1 < C; ++c) {
+      if (!(mask(r, c) && mask(r, c + 1) && mask(r + 1, c + 1) && mask(r + 1, c))) continue;
+      const double s = wrap_phase(wrapped(r, c + 1) - wrapped(r, c)) +
+                       wrap_phase(wrapped(r + 1, c + 1) - wrapped(r, c + 1)) +
+                       wrap_phase(wrapped(r + 1, c) - wrapped(r + 1, c + 1)) +
+                       wrap_phase(wrapped(r, c) - wrapped(r + 1, c));
+      q(r, c) = static_cast<int>(std::lround(s / (2.0 * kPi)));
+    }
+  return q;
+}
+
+namespace {
+
+struct Cutter {
+  Image& wx;
+  Image& wy;
+  double weight;
+  int cut = 0;
+
+  void mark(double& w) {
+    if (w == 1.0) {
+      w = weight;
+      ++cut;
+    }
+  }
+  // Cross from loop (r, c) to its neighbour (r + dr, c + dc), |dr| + |dc| = 1.
+  // Loops may be -1 or one past the last (outside the grid): edges there do
+  // not exist.
+  void cross(long r, long c, int dr, int dc) {
+    const long R = wx.rows(), C = wx.cols();
+    if (dc != 0) {  // the difference between pixels (r, cc) and (r + 1, cc)
+      const long cc = dc > 0 ? c + 1 : c;
+      if (r >= 0 && r + 1 < R && cc >= 0 && cc < C) mark(wy(r, cc));
+    } else {  // the difference between pixels (rr, c) and (rr, c + 1)
+      const long rr = dr > 0 ? r + 1 : r;
+      if (rr >= 0 && rr < R && c >= 0 && c + 1 < C) mark(wx(rr, c));
+    }
+  }
+};
+
+}  // namespace
+
+Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight, CutStats* stats, int max_length) {
+  if (!(cut_weight > 0.0 && cut_weight <= 1.0))
+    throw std::invalid_argument("unwrap_cuts: cut weight = " + format_g(cut_weight) + ": must be in (0, 1]");
+  if (max_length < 1)
+    throw std::invalid_argument("unwrap_cuts: max length = " + std::to_string(max_length) + ": must be >= 1");
+  if (wrapped.rows() < 1 || wrapped.cols() < 1)
+    throw std::invalid_argument("unwrap_cuts: phase is " + std::to_string(wrapped.rows()) + " x " +
+                                std::to_string(wrapped.cols()) + ": needs at least 1 x 1");
+  if (mask.rows() != wrapped.rows() || mask.cols() != wrapped.cols())
+    throw std::invalid_argument("unwrap_cuts: mask is " + std::to_string(mask.rows()) + " x " +
+                                std::to_string(mask.cols()) + ", phase is " + std::to_string(wrapped.rows()) +
+                                " x " + std::to_string(wrapped.cols()) + ": shapes must match");
+  for (Eigen::Index i = 0; i < wrapped.size(); ++i)
+    if (mask(i) && !std::isfinite(wrapped(i)))
+      throw std::invalid_argument("unwrap_cuts: phase holds NaN or Inf inside the mask");
+  const long R = wrapped.rows(), C = wrapped.cols();
+  Image wx = Image::Zero(R, C), wy = Image::Zero(R, C);
+  for (long r = 0; r < R; ++r)
+    for (long c = 0; c < C; ++c) {
+      if (c + 1 < C && mask(r, c) && mask(r, c + 1)) wx(r, c) = 1.0;
+      if (r + 1 < R && mask(r, c) && mask(r + 1, c)) wy(r, c) = 1.0;
+    }
+  const Eigen::ArrayXXi q = residues(wrapped, mask);
+  const long LR = q.rows(), LC = q.cols();
+
+  // Residues, one entry per unit of charge.
+  struct Res {
+    long r, c;
+    int sign;
+  };
+  std::vector<Res> res;
+  for (long r = 0; r < LR; ++r)
+    for (long c = 0; c < LC; ++c)
+      for (int k = 0; k < std::abs(q(r, c)); ++k) res.push_back({r, c, q(r, c) > 0 ? 1 : -1});
+
+  // Distance of every loop to the nearest loop not inside the mask, on a grid
+  // padded by one loop all round (the padding is outside): multi-source BFS,
+  // with each loop's step towards the edge.
+  const long PR = LR + 2, PC = LC + 2;
+  auto inside = [&](long r, long c) {  // padded coordinates
+    const long lr = r - 1, lc = c - 1;
+    if (lr < 0 || lc < 0 || lr >= LR || lc >= LC) return false;
+    return bool(mask(lr, lc) && mask(lr, lc + 1) && mask(lr + 1, lc + 1) && mask(lr + 1, lc));
+  };
+  std::vector<int> dist(std::size_t(PR * PC), -1), step(std::size_t(PR * PC), -1);
+  const int dr4[4] = {0, 0, 1, -1}, dc4[4] = {1, -1, 0, 0};
+  std::deque<long> queue;
+  for (long r = 0; r < PR; ++r)
+    for (long c = 0; c < PC; ++c)
+      if (!inside(r, c)) {
+        dist[std::size_t(r * PC + c)] = 0;
+        queue.push_back(r * PC + c);
+      }
+  while (!queue.empty()) {
+    const long i = queue.front();
+    queue.pop_front();
+    const long r = i / PC, c = i % PC;
+    for (int d = 0; d < 4; ++d) {
+      const long nr = r + dr4[d], nc = c + dc4[d];
+      if (nr < 0 || nc < 0 || nr >= PR || nc >= PC) continue;
+      const std::size_t j = std::size_t(nr * PC + nc);
+      if (dist[j] >= 0) continue;
+      dist[j] = dist[std::size_t(i)] + 1;
+      step[j] = d ^ 1;  // from (nr, nc) back towards (r, c): the opposite direction
+      queue.push_back(long(j));
+    }
+  }
+
+  // Candidate connections, shortest first: (length, a, b), b = -1 for the edge.
+  std::vector<std::tuple<long, int, int>> cand;
+  for (int a = 0; a < int(res.size()); ++a) {
+    cand.emplace_back(dist[std::size_t((res[a].r + 1) * PC + res[a].c + 1)], a, -1);
+    for (int b = a + 1; b < int(res.size()); ++b)
+      if (res[a].sign != res[b].sign)
+        cand.emplace_back(std::labs(res[a].r - res[b].r) + std::labs(res[a].c - res[b].c), a, b);
+  }
+  std::stable_sort(cand.begin(), cand.end(),
+                   [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); });
+  std::vector<bool> done(res.size(), false);
+  Cutter cut{wx, wy, cut_weight};
+  for (const auto& [len, a, b] : cand) {
+    if (len > max_length) break;
+    if (done[std::size_t(a)] || (b >= 0 && done[std::size_t(b)])) continue;
+    done[std::size_t(a)] = true;
+    long r = res[a].r, c = res[a].c;
+    if (b >= 0) {
+      done[std::size_t(b)] = true;
+      // Along the row first, then the column.
+      while (c != res[b].c) {
+        const int dc = res[b].c > c ? 1 : -1;
+        cut.cross(r, c, 0, dc);
+        c += dc;
+      }
+      while (r != res[b].r) {
+        const int dr = res[b].r > r ? 1 : -1;
+        cut.cross(r, c, dr, 0);
+        r += dr;
+      }
+    } else {
+      // Down the BFS steps to the nearest loop outside the mask.
+      long pr = r + 1, pc = c + 1;
+      while (dist[std::size_t(pr * PC + pc)] > 0) {
+        const int d = step[std::size_t(pr * PC + pc)];
+        cut.cross(pr - 1, pc - 1, dr4[d], dc4[d]);
+        pr += dr4[d];
+        pc += dc4[d];
+      }
+    }
+  }
+
+  CutStats local;
+  CutStats& st = stats ? *stats : local;
+  st.residues = int(res.size());
+  st.cut_edges = cut.cut;
+  return unwrap_weighted_edges(wrapped, mask, wx, wy, 1e-12, 500, &st.solve);
+}
+
+}  // namespace nlcwfs

@@ -1,0 +1,54 @@
+// Least-squares unwrapping with branch cuts (Goldstein, Zebker & Werner 1988
+// for the cuts; Ghiglia & Pritt 1998 ch. 5 for the weighted solve).
+//
+// Why: where the phase steps by more than pi between two neighbouring pixels,
+// the wrapped differences around the two 2 x 2 loops that share that edge
+// sum to +-2 pi (a residue pair). Unweighted or 0/1-weighted least squares
+// then spreads the 2 pi error over the whole pupil (issue 9: 24 nm against a
+// 0.5 nm wrapped residual on a 16 px pupil). Connecting each residue to its
+// nearest opposite residue, or to the edge of the mask, by a cut and giving
+// the differences the cut crosses a small weight puts the error on those
+// edges: an isolated step above pi is then recovered exactly, because the
+// one edge between two adjacent residues is the step itself.
+//
+// Pairing is greedy over all candidate connections, shortest first (a
+// residue to an opposite one: the Manhattan distance between their loops; a
+// residue to the mask's edge: the distance to the nearest loop that is not
+// inside the mask). The cut weight is small but not 0, so the problem stays
+// connected even where cuts run from edge to edge.
+//
+// Only connections up to max_length loops are cut; the default, 1, cuts only
+// adjacent pairs (one steep edge) and residues next to the mask's edge. Why:
+// on the issue's screens (docs/results.md, "Unwrapping") length 1 removes
+// every failed unwrap at K = 1, while longer cuts break reconstructions that
+// stagnated (many residues, 60 to 140 nm wrapped residual): with lengths of
+// 6 and more, 2 to 5 of the 100 default-configuration screens fail. Where no
+// connection is short enough, nothing is cut and the result is
+// unwrap_weighted's, bit for bit.
+#pragma once
+
+#include "model/field.hpp"
+#include "model/unwrap.hpp"
+
+namespace nlcwfs {
+
+struct CutStats {
+  int residues = 0;    // loops inside the mask whose wrapped differences sum to a nonzero multiple of 2 pi
+  int cut_edges = 0;   // differences given the cut weight
+  UnwrapStats solve;   // the weighted least-squares solve
+};
+
+// Residue charge per 2 x 2 loop, (rows - 1) x (cols - 1): loop (r, c) has the
+// corners (r, c), (r, c + 1), (r + 1, c + 1), (r + 1, c); 0 where a corner is
+// outside the mask.
+Eigen::ArrayXXi residues(const Image& wrapped, const Mask& mask);
+
+// The longest connection cut by default, in loops (see above).
+constexpr int kDefaultMaxCutLength = 1;
+
+// Zero mean over the mask, 0 outside (as unwrap_weighted). cut_weight in
+// (0, 1]; max_length >= 1: connections longer than that are not cut.
+Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight = 1e-3, CutStats* stats = nullptr,
+                  int max_length = kDefaultMaxCutLength);
+
+}  // namespace nlcwfs

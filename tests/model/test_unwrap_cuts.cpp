@@ -1,0 +1,160 @@
+// Checks of the branch-cut unwrapper (model/unwrap_cuts) and of it being the
+// default behind score_reconstruction.
+//
+// The test phase: a smooth phase plus a cliff that fades in and out, a step
+// of h(r) = 3.6 exp(-((r - r0) / 2)^2) rad between columns c0 - 1 and c0.
+// Only on row r0 is h > pi: there the wrapped difference across the cliff is
+// wrong by 2 pi, and the two loops that share that edge are a residue pair
+// one loop apart. Plain least squares spreads the 2 pi error over the pupil
+// (the failure of issue 9, docs/results.md "Unwrapping"); one cut between the
+// pair puts it on that edge, which then carries weight 1e-3, so the phase
+// comes back to within milliradians.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "model/constants.hpp"
+#include "model/evaluate.hpp"
+#include "model/metrics.hpp"
+#include "model/pupil.hpp"
+#include "model/unwrap.hpp"
+#include "model/unwrap_cuts.hpp"
+
+namespace nlcwfs {
+namespace {
+
+constexpr int kN = 32;
+constexpr int kRow0 = 15, kCol0 = 17;  // centre row of the cliff, first column past it
+
+double cliff(int r) { return 3.6 * std::exp(-std::pow((r - kRow0) / 2.0, 2)); }
+
+Image cliff_phase() {
+  Image p(kN, kN);
+  for (int r = 0; r < kN; ++r)
+    for (int c = 0; c < kN; ++c) {
+      const double u = (c - 15.5) / 16.0, v = (r - 15.5) / 16.0;
+      p(r, c) = 3.0 * u - 2.0 * v + 4.0 * (u * u + v * v) + (c >= kCol0 ? cliff(r) : 0.0);
+    }
+  return p;
+}
+
+Mask disk() {
+  Mask m(kN, kN);
+  for (int r = 0; r < kN; ++r)
+    for (int c = 0; c < kN; ++c) m(r, c) = (r - 15.5) * (r - 15.5) + (c - 15.5) * (c - 15.5) <= 14.0 * 14.0;
+  return m;
+}
+
+Image wrapped_of(const Image& p, const Mask& m) {
+  Image w = p;
+  for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = m(i) ? wrap_phase(p(i)) : 0.0;
+  return w;
+}
+
+double max_err_piston_removed(const Image& a, const Image& b, const Mask& m) {
+  const Image d = a - b;
+  const double mean = m.select(d, 0.0).sum() / double(m.count());
+  return m.select((d - mean).abs(), 0.0).maxCoeff();
+}
+
+TEST(UnwrapCuts, TheCliffHasOneAdjacentResiduePair) {
+  const Mask m = disk();
+  const Eigen::ArrayXXi q = residues(wrapped_of(cliff_phase(), m), m);
+  EXPECT_EQ(q.abs().sum(), 2);
+  EXPECT_EQ(q.sum(), 0);
+  // The pair sits in the loop column kCol0 - 1, above and below the one edge
+  // where the step exceeds pi.
+  int rows_over_pi = 0;
+  for (int r = 0; r < kN; ++r) rows_over_pi += cliff(r) > kPi;
+  EXPECT_EQ(rows_over_pi, 1);
+  EXPECT_NE(q(kRow0 - 1, kCol0 - 1), 0);
+  EXPECT_NE(q(kRow0, kCol0 - 1), 0);
+}
+
+TEST(UnwrapCuts, RecoversThePhaseWherePlainLeastSquaresBreaks) {
+  const Mask m = disk();
+  const Image truth = cliff_phase(), w = wrapped_of(truth, m);
+  const double plain = max_err_piston_removed(unwrap_weighted(w, m), truth, m);
+  CutStats st;
+  const double cut = max_err_piston_removed(unwrap_cuts(w, m, 1e-3, &st), truth, m);
+  std::printf("max error: plain least squares %.3f rad, with cuts %.5f rad (%d residues, %d cut edges)\n", plain,
+              cut, st.residues, st.cut_edges);
+  EXPECT_GT(plain, 0.5);  // the old unwrapper's failure
+  EXPECT_LT(cut, 0.01);
+  EXPECT_EQ(st.residues, 2);
+  EXPECT_EQ(st.cut_edges, 1);
+}
+
+TEST(UnwrapCuts, WithoutResiduesIsPlainLeastSquaresBitForBit) {
+  const Mask m = disk();
+  Image smooth = cliff_phase();
+  for (int r = 0; r < kN; ++r)
+    for (int c = kCol0; c < kN; ++c) smooth(r, c) -= cliff(r);
+  const Image w = wrapped_of(smooth, m);
+  ASSERT_EQ(residues(w, m).abs().sum(), 0);
+  EXPECT_TRUE((unwrap_cuts(w, m) == unwrap_weighted(w, m)).all());
+}
+
+TEST(UnwrapCuts, LongPairsAreNotCutByDefault) {
+  // A longer cliff, 4 exp(-((r - r0) / 3)^2) rad, is over pi on three rows:
+  // its pair is 3 loops apart; length 1 leaves it, length 8 cuts it.
+  const Mask m = disk();
+  Image p(kN, kN);
+  for (int r = 0; r < kN; ++r)
+    for (int c = 0; c < kN; ++c) p(r, c) = c >= kCol0 ? 4.0 * std::exp(-std::pow((r - kRow0) / 3.0, 2)) : 0.0;
+  const Image w = wrapped_of(p, m);
+  CutStats short_cuts, long_cuts;
+  unwrap_cuts(w, m, 1e-3, &short_cuts);
+  unwrap_cuts(w, m, 1e-3, &long_cuts, 8);
+  EXPECT_GT(short_cuts.residues, 0);
+  EXPECT_EQ(short_cuts.cut_edges, 0);
+  EXPECT_GT(long_cuts.cut_edges, 0);
+}
+
+TEST(UnwrapCuts, DeterministicBits) {
+  const Mask m = disk();
+  const Image w = wrapped_of(cliff_phase(), m);
+  EXPECT_TRUE((unwrap_cuts(w, m) == unwrap_cuts(w, m)).all());
+}
+
+TEST(UnwrapCuts, ScoreReconstructionUsesTheCutsByDefault) {
+  // The cliff phase as a perfect reconstruction: its wrapped residual is 0,
+  // so the unwrapped one must be 0 too (it was not with plain least squares).
+  SensorSetup setup;
+  setup.grid = Grid{kN, 0.5 / 28.0, 532e-9};
+  setup.diameter = 0.5;
+  setup.planes = {1000.0};
+  const Mask pupil = circular_mask(setup.grid, setup.diameter);
+  Image truth = cliff_phase();
+  truth = pupil.select(truth, 0.0);
+  GsResult r;
+  r.phase = wrapped_of(truth, pupil);
+  r.field = pupil_field(setup, r.phase);
+  Measurement m;
+  m.true_phase = truth;
+  m.true_field = pupil_field(setup, truth);
+  ASSERT_GT(residues(r.phase, pupil).abs().sum(), 0) << "the test phase must hold residues in this pupil";
+  const Score cuts = score_reconstruction(setup, r, m);
+  const Score plain = score_reconstruction(setup, r, m, Unwrapper::least_squares);
+  std::printf("residual: default %.3f nm, plain least squares %.3f nm, wrapped %.3f nm\n", cuts.rms_wfe_nm,
+              plain.rms_wfe_nm, cuts.rms_wfe_wrapped_nm);
+  EXPECT_LT(cuts.rms_wfe_wrapped_nm, 1e-6);
+  EXPECT_LT(cuts.rms_wfe_nm, 0.5);
+  EXPECT_GT(plain.rms_wfe_nm, 2.0 + 1.1 * plain.rms_wfe_wrapped_nm);  // issue 9's failed unwrap
+}
+
+TEST(UnwrapCuts, RejectsBadInputs) {
+  const Mask m = disk();
+  const Image w = wrapped_of(cliff_phase(), m);
+  EXPECT_THROW(unwrap_cuts(w, m, 0.0), std::invalid_argument);
+  EXPECT_THROW(unwrap_cuts(w, m, 1.5), std::invalid_argument);
+  EXPECT_THROW(unwrap_cuts(w, m, 1e-3, nullptr, 0), std::invalid_argument);
+  EXPECT_THROW(unwrap_cuts(w, Mask::Constant(kN, kN - 1, true)), std::invalid_argument);
+  Image bad = w;
+  bad(16, 16) = std::nan("");
+  EXPECT_THROW(unwrap_cuts(bad, m), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace nlcwfs
