@@ -28,6 +28,36 @@ struct GsConfig {
   int max_iter = 20;
   FftBackend fft = FftBackend::kiss;
 
+  // Variants of the loop (issue 9), all opt-in: the defaults are the plain
+  // loop above, bit for bit. docs/results.md, "GS loop variants", measures
+  // each; none is in hls/ or rtl/ yet, so none is the default.
+  //
+  // Loop order: the setup's plane indices (0-based) in the order the loop
+  // visits them, each once; empty: the setup's order. The constructor checks
+  // it against the setup.
+  std::vector<int> order;
+  // Amplitude replacement on the whole grid, with amplitude 0 outside the
+  // detector window (true), or on the window only (false).
+  bool replace_whole_grid = false;
+  // The pupil amplitude reset to the start amplitude every loop (true), or
+  // kept as propagated (false).
+  bool pupil_amplitude = false;
+  // Relaxed replacement |U| := max(0, |U| + amplitude_relax (A - |U|)), phase
+  // kept; 1 is the plain projection. In (0, 2).
+  double amplitude_relax = 1.0;
+  // Momentum on the pupil phase: phi := phi_GS + momentum wrap(phi_GS - phi_prev),
+  // phi_prev the loop's input. In (-1, 2).
+  double momentum = 0.0;
+  // > 0: momentum chosen per loop as q / (1 - q), at most this, q the ratio
+  // of the last two GS steps (0 where q >= 1); overrides `momentum` from the
+  // third loop. In [0, 10].
+  double momentum_adaptive_max = 0.0;
+  // Heavy ball: phi := phi_GS + heavy_ball wrap(phi_prev - phi_prevprev). In (-1, 1).
+  double heavy_ball = 0.0;
+  // The convergence test on the GS step wrap(phi_GS - phi_prev) (true) or on
+  // the change of the estimate, momentum included (false).
+  bool change_of_gs_step = false;
+
   void validate() const;
 };
 
@@ -61,6 +91,8 @@ class GsReconstructor {
   void iterate(Field& u, const std::vector<Image>& amplitudes) const;
 
   const Mask& pupil() const { return pupil_; }
+  // The start amplitude: sqrt(sum over the window of A_1^2 / n_pupil).
+  double start_amplitude(const std::vector<Image>& amplitudes) const;
   const SensorSetup& setup() const { return setup_; }
 
  private:
@@ -68,7 +100,11 @@ class GsReconstructor {
   GsConfig config_;
   Mask pupil_, inner_, window_;
   std::unique_ptr<Fft2> fft_;
-  std::vector<Propagator> steps_;  // z_1 - 0, z_2 - z_1, ..., 0 - z_P
+  std::vector<int> order_;         // the planes in loop order
+  std::vector<Propagator> steps_;  // z_1 - 0, z_2 - z_1, ..., 0 - z_P in loop order
+
+  // One loop; a0 is the pupil amplitude when config_.pupil_amplitude is set.
+  void loop(Field& u, const std::vector<Image>& amplitudes, double a0) const;
   std::vector<std::pair<int, int>> pupil_span_;  // per row, the pupil's pixels [x0, x1)
 };
 
