@@ -11,11 +11,17 @@
 // comes back to within milliradians.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "model/constants.hpp"
+#include "model/design.hpp"
 #include "model/evaluate.hpp"
+#include "model/gs.hpp"
+#include "model/measurement.hpp"
+#include "model/phase_screen.hpp"
 #include "model/metrics.hpp"
 #include "model/pupil.hpp"
 #include "model/unwrap.hpp"
@@ -142,6 +148,37 @@ TEST(UnwrapCuts, ScoreReconstructionUsesTheCutsByDefault) {
   EXPECT_LT(cuts.rms_wfe_wrapped_nm, 1e-6);
   EXPECT_LT(cuts.rms_wfe_nm, 0.5);
   EXPECT_GT(plain.rms_wfe_nm, 2.0 + 1.1 * plain.rms_wfe_wrapped_nm);  // issue 9's failed unwrap
+}
+
+TEST(UnwrapCuts, FixesIssue9sFailedScreen) {
+  // Paper configuration (D/r0 = 4, planes -47, 47, -180, 180 km, grid fitted
+  // to 180 km), K = 1, screen seed 524, FFTW as in bench_gs_methods: the
+  // reconstruction is right (0.55 nm wrapped) and plain least squares made
+  // 24.6 nm of it (docs/results.md, "Unwrapping").
+  if (!fft_backend_available(FftBackend::fftw)) GTEST_SKIP() << "the screen was measured with FFTW";
+  DesignInput in;
+  in.d_r0 = 4.0;
+  Design d = design_sensor(in);
+  SensorSetup setup = sensor_from_design(d, in);
+  setup.planes = {-47e3, 47e3, -180e3, 180e3};
+  fit_grid(d, in, 180e3);
+  setup.grid = Grid{d.n, d.dx, in.wavelength};
+  setup.detector_px = std::min(d.detector_px, d.n);
+  ScreenParams sp;
+  sp.n = setup.grid.n;
+  sp.dx = setup.grid.dx;
+  sp.r0 = d.r0;
+  const Measurement m = simulate_measurement(setup, 1, make_phase_screen(sp, 524), FftBackend::fftw);
+  GsConfig cfg;
+  cfg.fft = FftBackend::fftw;
+  const GsResult r = GsReconstructor(setup, cfg).run(m.intensities);
+  const Score cuts = score_reconstruction(setup, r, m);
+  const Score plain = score_reconstruction(setup, r, m, Unwrapper::least_squares);
+  std::printf("seed 524: %d loops, default %.2f nm, plain least squares %.2f nm, wrapped %.2f nm\n", r.iterations,
+              cuts.rms_wfe_nm, plain.rms_wfe_nm, cuts.rms_wfe_wrapped_nm);
+  EXPECT_GT(plain.rms_wfe_nm, 2.0 + 1.1 * plain.rms_wfe_wrapped_nm);  // failed with the old unwrapper
+  EXPECT_LE(cuts.rms_wfe_nm, 2.0 + 1.1 * cuts.rms_wfe_wrapped_nm);
+  EXPECT_LT(cuts.rms_wfe_nm, 1.0);
 }
 
 TEST(UnwrapCuts, RejectsBadInputs) {
