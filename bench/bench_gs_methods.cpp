@@ -25,14 +25,13 @@
 #include <string>
 #include <vector>
 
+#include "bench/issue9_setup.hpp"
 #include "model/constants.hpp"
 #include "model/dct.hpp"
-#include "model/design.hpp"
 #include "model/evaluate.hpp"
 #include "model/gs.hpp"
 #include "model/measurement.hpp"
 #include "model/metrics.hpp"
-#include "model/phase_screen.hpp"
 #include "model/pupil.hpp"
 #include "model/sensor.hpp"
 #include "model/unwrap_cuts.hpp"
@@ -52,27 +51,6 @@ struct Options {
   bool verbose = false;
   std::vector<std::string> methods;
 };
-
-// The sensor of a configuration as issue 9 states it: the design calculator
-// at D/r0 = 8 ("default", its own planes) or 4 ("paper", planes -47, 47,
-// -180, 180 km, grid and crop fitted to the farthest), 4 px per r0.
-SensorSetup make_setup(const std::string& config, double& r0) {
-  if (config != "paper" && config != "default")
-    throw std::invalid_argument("config = " + config + ": must be paper or default");
-  DesignInput in;
-  in.d_r0 = config == "paper" ? 4.0 : 8.0;
-  Design d = design_sensor(in);
-  SensorSetup s = sensor_from_design(d, in);
-  if (config == "paper") {
-    s.planes = {-47e3, 47e3, -180e3, 180e3};
-    fit_grid(d, in, 180e3);
-    s.grid = Grid{d.n, d.dx, in.wavelength};
-    s.detector_px = std::min(d.detector_px, d.n);
-  }
-  s.validate();
-  r0 = d.r0;
-  return s;
-}
 
 // Transport of intensity from the near pair (planes 0 at -z, 1 at +z):
 // -lap(phi) = k (I+ - I-) / (2 z I0) on the pixel grid, I0 the mean pupil
@@ -161,18 +139,11 @@ Options parse(int argc, char** argv) {
 
 int run(const Options& o) {
   double r0 = 0;
-  const SensorSetup setup = make_setup(o.config, r0);
+  const SensorSetup setup = bench::issue9_setup(o.config, r0);
   std::fprintf(stderr, "%s, K = %d: N = %d, crop %d, pupil %.1f px, r0 = %.4f m, %d screens from seed %llu\n",
                o.config.c_str(), o.oversample, setup.grid.n, setup.crop(), setup.diameter / setup.grid.dx, r0,
                o.screens, static_cast<unsigned long long>(o.seed));
-  ScreenParams sp;
-  const Grid fg = fine_grid(setup, o.oversample);
-  sp.n = fg.n;
-  sp.dx = fg.dx;
-  sp.r0 = r0;
-  std::vector<Measurement> screens;
-  for (int s = 0; s < o.screens; ++s)
-    screens.push_back(simulate_measurement(setup, o.oversample, make_phase_screen(sp, o.seed + s), o.fft));
+  const std::vector<Measurement> screens = bench::issue9_screens(setup, r0, o.oversample, o.screens, o.seed, o.fft);
 
   GsConfig base;
   base.fft = o.fft;

@@ -30,7 +30,8 @@ struct GsConfig {
 
   // Variants of the loop (issue 9), all opt-in: the defaults are the plain
   // loop above, bit for bit. docs/results.md, "GS loop variants", measures
-  // each; none is in hls/ or rtl/ yet, so none is the default.
+  // each; none is in hls/ or rtl/ yet, so none is the default (and
+  // hls::reconstruct_fixed runs the plain loop whatever they say).
   //
   // Loop order: the setup's plane indices (0-based) in the order the loop
   // visits them, each once; empty: the setup's order. The constructor checks

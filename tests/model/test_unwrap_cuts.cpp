@@ -176,6 +176,11 @@ TEST(UnwrapCuts, FixesIssue9sFailedScreen) {
   const Score plain = score_reconstruction(setup, r, m, Unwrapper::least_squares);
   std::printf("seed 524: %d loops, default %.2f nm, plain least squares %.2f nm, wrapped %.2f nm\n", r.iterations,
               cuts.rms_wfe_nm, plain.rms_wfe_nm, cuts.rms_wfe_wrapped_nm);
+  CutStats st;
+  unwrap_cuts(r.phase, circular_mask(setup.grid, setup.diameter), 1e-3, &st);
+  std::printf("seed 524: %d residues, %d cut edges\n", st.residues, st.cut_edges);
+  EXPECT_EQ(st.residues, 2);  // one adjacent pair: one cut across the edge they share
+  EXPECT_EQ(st.cut_edges, 1);
   EXPECT_GT(plain.rms_wfe_nm, 2.0 + 1.1 * plain.rms_wfe_wrapped_nm);  // failed with the old unwrapper
   EXPECT_LE(cuts.rms_wfe_nm, 2.0 + 1.1 * cuts.rms_wfe_wrapped_nm);
   EXPECT_LT(cuts.rms_wfe_nm, 1.0);

@@ -1,0 +1,139 @@
+// The plane order on both engines (issue 9; docs/results.md, "GS loop
+// variants"): the one candidate the fixed-point kernel runs without a change,
+// since it visits the planes in the order of its transfer tables and
+// intensity frames (hls/params.hpp). Each order permutes the setup's planes
+// and the measured frames alike (so a0 comes from the order's first plane),
+// then runs the double GsReconstructor and the C model (hls/host) on the
+// same screens and scores both with score_reconstruction. Per order and
+// engine: mean loops, not converged, mean / median WFE, failed unwraps
+// (issue 9's definition), and for the C model the clocks it counted per
+// frame.
+//
+//   build/bench/bench_hls_plane_order [--config paper|default] [--oversample K]
+//       [--screens S] [--seed SEED] [--fft kiss|fftw] [--order 0123]...
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench/issue9_setup.hpp"
+#include "hls/host/host.hpp"
+#include "model/evaluate.hpp"
+#include "model/gs.hpp"
+
+using namespace nlcwfs;
+
+namespace {
+
+struct Options {
+  std::string config = "paper";
+  int oversample = 4, screens = 100;
+  std::uint64_t seed = 501;
+  FftBackend fft = FftBackend::fftw;
+  std::vector<std::string> orders;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) throw std::invalid_argument(a + ": needs a value (or is unknown)");
+    const std::string v = argv[++i];
+    if (a == "--config") o.config = v;
+    else if (a == "--oversample") o.oversample = std::stoi(v);
+    else if (a == "--screens") o.screens = std::stoi(v);
+    else if (a == "--seed") o.seed = std::stoull(v);
+    else if (a == "--fft") o.fft = parse_fft_backend(v);
+    else if (a == "--order") o.orders.push_back(v);
+    else throw std::invalid_argument(a + " " + v + ": unknown option");
+  }
+  if (o.screens < 1) throw std::invalid_argument("screens = " + std::to_string(o.screens) + ": must be >= 1");
+  if (o.orders.empty()) o.orders = {"0123", "3210"};
+  return o;
+}
+
+// The plane indices of an order string, checked against P planes.
+std::vector<int> order_of(const std::string& s, int p) {
+  std::vector<int> k;
+  std::vector<bool> seen(std::size_t(p), false);
+  for (char ch : s) {
+    const int i = ch - '0';
+    if (i < 0 || i >= p || seen[std::size_t(i)])
+      throw std::invalid_argument("order " + s + ": give each plane index 0.." + std::to_string(p - 1) + " once");
+    seen[std::size_t(i)] = true;
+    k.push_back(i);
+  }
+  if (int(k.size()) != p) throw std::invalid_argument("order " + s + ": needs " + std::to_string(p) + " planes");
+  return k;
+}
+
+struct Tally {
+  double loops = 0, cycles = 0;
+  int not_converged = 0, failed = 0;
+  std::vector<double> wfe;
+  void add(const Score& s, int iterations, bool converged) {
+    loops += iterations;
+    not_converged += !converged;
+    failed += s.rms_wfe_nm > 1.1 * s.rms_wfe_wrapped_nm + 2.0;
+    wfe.push_back(s.rms_wfe_nm);
+  }
+  void print(const std::string& order, const char* engine) const {
+    const double n = double(wfe.size());
+    double mean = 0;
+    for (double v : wfe) mean += v / n;
+    std::vector<double> w = wfe;
+    std::sort(w.begin(), w.end());
+    const std::size_t m = w.size();
+    const double median = m % 2 ? w[m / 2] : 0.5 * (w[m / 2 - 1] + w[m / 2]);
+    std::printf("| %s | %s | %.2f | %d | %.2f / %.2f | %d | %s |\n", order.c_str(), engine, loops / n, not_converged,
+                mean, median, failed, cycles > 0 ? std::to_string(static_cast<long long>(cycles / n)).c_str() : "-");
+  }
+};
+
+int run(const Options& o) {
+  double r0 = 0;
+  const SensorSetup setup = bench::issue9_setup(o.config, r0);
+  const std::vector<Measurement> screens = bench::issue9_screens(setup, r0, o.oversample, o.screens, o.seed, o.fft);
+  std::fprintf(stderr, "%s, K = %d, N = %d, %d screens from seed %llu\n", o.config.c_str(), o.oversample,
+               setup.grid.n, o.screens, static_cast<unsigned long long>(o.seed));
+  GsConfig cfg;
+  cfg.fft = o.fft;
+  std::printf("| order | engine | mean loops | not converged in %d | WFE mean / median (nm) | failed unwraps | C model clocks per frame (mean) |\n",
+              cfg.max_iter);
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const std::string& os : o.orders) {
+    const std::vector<int> k = order_of(os, int(setup.planes.size()));
+    SensorSetup s = setup;
+    for (std::size_t i = 0; i < k.size(); ++i) s.planes[i] = setup.planes[std::size_t(k[i])];
+    const GsReconstructor gs(s, cfg);
+    Tally d, f;
+    for (const Measurement& m : screens) {
+      std::vector<Image> frames;
+      for (int i : k) frames.push_back(m.intensities[std::size_t(i)]);
+      const GsResult rd = gs.run(frames);
+      d.add(score_reconstruction(s, rd, m), rd.iterations, rd.converged);
+      const hls::FixedOutcome fo = hls::reconstruct_fixed(s, cfg, frames);
+      f.add(score_reconstruction(s, hls::as_gs_result(fo), m), fo.iterations, fo.converged);
+      f.cycles += double(fo.cycles);
+      if (fo.saturations > 0 || fo.detector_saturations > 0)
+        std::fprintf(stderr, "order %s: %ld saturations, %ld detector clamps\n", os.c_str(), fo.saturations,
+                     fo.detector_saturations);
+    }
+    d.print(os, "double");
+    f.print(os, "fixed (C model)");
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(parse(argc, argv));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_hls_plane_order: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,53 @@
+// The sensors of issue 9's configurations, shared by bench_gs_methods and
+// bench_hls_plane_order: the design calculator at D/r0 = 8 ("default", its
+// own planes -Zn, +Zn, -Zf, +Zf) or 4 ("paper", planes -47, 47, -180,
+// 180 km, grid and crop fitted to the farthest), 4 px per r0, 532 nm,
+// D = 0.5 m; and its screens (seed, seed + 1, ...) measured as `nlcwfs
+// reconstruct` measures them (model/measurement, simulate_measurement).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/design.hpp"
+#include "model/measurement.hpp"
+#include "model/phase_screen.hpp"
+#include "model/sensor.hpp"
+
+namespace nlcwfs::bench {
+
+inline SensorSetup issue9_setup(const std::string& config, double& r0) {
+  if (config != "paper" && config != "default")
+    throw std::invalid_argument("config = " + config + ": must be paper or default");
+  DesignInput in;
+  in.d_r0 = config == "paper" ? 4.0 : 8.0;
+  Design d = design_sensor(in);
+  SensorSetup s = sensor_from_design(d, in);
+  if (config == "paper") {
+    s.planes = {-47e3, 47e3, -180e3, 180e3};
+    fit_grid(d, in, 180e3);
+    s.grid = Grid{d.n, d.dx, in.wavelength};
+    s.detector_px = std::min(d.detector_px, d.n);
+  }
+  s.validate();
+  r0 = d.r0;
+  return s;
+}
+
+inline std::vector<Measurement> issue9_screens(const SensorSetup& setup, double r0, int oversample, int screens,
+                                               std::uint64_t seed, FftBackend fft) {
+  ScreenParams sp;
+  const Grid fg = fine_grid(setup, oversample);
+  sp.n = fg.n;
+  sp.dx = fg.dx;
+  sp.r0 = r0;
+  std::vector<Measurement> out;
+  for (int s = 0; s < screens; ++s)
+    out.push_back(simulate_measurement(setup, oversample, make_phase_screen(sp, seed + std::uint64_t(s)), fft));
+  return out;
+}
+
+}  // namespace nlcwfs::bench
