@@ -139,20 +139,24 @@ Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight, Cut
     }
   }
 
-  // Candidate connections, shortest first: (length, a, b), b = -1 for the edge.
+  // Candidate connections up to max_length, shortest first: (length, a, b),
+  // b = -1 for the edge. Longer ones would never be cut; leaving them out
+  // keeps the list short on stagnated screens with many residues, and does
+  // not change the order of the rest (the sort is stable).
   std::vector<std::tuple<long, int, int>> cand;
   for (int a = 0; a < int(res.size()); ++a) {
-    cand.emplace_back(dist[std::size_t((res[a].r + 1) * PC + res[a].c + 1)], a, -1);
-    for (int b = a + 1; b < int(res.size()); ++b)
-      if (res[a].sign != res[b].sign)
-        cand.emplace_back(std::labs(res[a].r - res[b].r) + std::labs(res[a].c - res[b].c), a, b);
+    const long to_edge = dist[std::size_t((res[a].r + 1) * PC + res[a].c + 1)];
+    if (to_edge <= max_length) cand.emplace_back(to_edge, a, -1);
+    for (int b = a + 1; b < int(res.size()); ++b) {
+      const long len = std::labs(res[a].r - res[b].r) + std::labs(res[a].c - res[b].c);
+      if (res[a].sign != res[b].sign && len <= max_length) cand.emplace_back(len, a, b);
+    }
   }
   std::stable_sort(cand.begin(), cand.end(),
                    [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); });
   std::vector<bool> done(res.size(), false);
   Cutter cut{wx, wy, cut_weight};
   for (const auto& [len, a, b] : cand) {
-    if (len > max_length) break;
     if (done[std::size_t(a)] || (b >= 0 && done[std::size_t(b)])) continue;
     done[std::size_t(a)] = true;
     long r = res[a].r, c = res[a].c;
