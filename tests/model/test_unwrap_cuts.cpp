@@ -186,6 +186,25 @@ TEST(UnwrapCuts, FixesIssue9sFailedScreen) {
   EXPECT_LT(cuts.rms_wfe_nm, 1.0);
 }
 
+TEST(UnwrapWeightedEdges, UnitWeightsAreUnwrapWeightedAndBadWeightsAreRefused) {
+  const Mask m = disk();
+  const Image w = wrapped_of(cliff_phase(), m);
+  Image wx = Image::Zero(kN, kN), wy = Image::Zero(kN, kN);
+  for (int r = 0; r < kN; ++r)
+    for (int c = 0; c < kN; ++c) {
+      if (c + 1 < kN && m(r, c) && m(r, c + 1)) wx(r, c) = 1.0;
+      if (r + 1 < kN && m(r, c) && m(r + 1, c)) wy(r, c) = 1.0;
+    }
+  EXPECT_TRUE((unwrap_weighted_edges(w, m, wx, wy) == unwrap_weighted(w, m)).all());
+  Image bad = wx;
+  bad(16, 16) = -1.0;
+  EXPECT_THROW(unwrap_weighted_edges(w, m, bad, wy), std::invalid_argument);
+  bad = wx;
+  bad(0, 0) = 1.0;  // (0, 0) is outside the disk: an edge that leaves the mask
+  EXPECT_THROW(unwrap_weighted_edges(w, m, bad, wy), std::invalid_argument);
+  EXPECT_THROW(unwrap_weighted_edges(w, m, Image::Zero(kN, kN - 1), wy), std::invalid_argument);
+}
+
 TEST(UnwrapCuts, RejectsBadInputs) {
   const Mask m = disk();
   const Image w = wrapped_of(cliff_phase(), m);
