@@ -32,6 +32,18 @@ void GsConfig::validate() const {
     throw std::invalid_argument("heavy ball = " + format_g(heavy_ball) + ": must be in (-1, 1)");
 }
 
+std::string GsConfig::variant_in_use() const {
+  if (!order.empty()) return "order";
+  if (replace_whole_grid) return "replace_whole_grid";
+  if (pupil_amplitude) return "pupil_amplitude";
+  if (amplitude_relax != 1.0) return "amplitude_relax";
+  if (momentum != 0.0) return "momentum";
+  if (momentum_adaptive_max != 0.0) return "momentum_adaptive_max";
+  if (heavy_ball != 0.0) return "heavy_ball";
+  if (change_of_gs_step) return "change_of_gs_step";
+  return "";
+}
+
 GsReconstructor::GsReconstructor(const SensorSetup& setup, const GsConfig& config)
     : setup_(setup), config_(config) {
   setup_.validate();

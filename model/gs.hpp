@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -31,7 +32,7 @@ struct GsConfig {
   // Variants of the loop (issue 9), all opt-in: the defaults are the plain
   // loop above, bit for bit. docs/results.md, "GS loop variants", measures
   // each; none is in hls/ or rtl/ yet, so none is the default (and
-  // hls::reconstruct_fixed runs the plain loop whatever they say).
+  // hls::reconstruct_fixed refuses them: variant_in_use()).
   //
   // Loop order: the setup's plane indices (0-based) in the order the loop
   // visits them, each once; empty: the setup's order. The constructor checks
@@ -60,6 +61,10 @@ struct GsConfig {
   bool change_of_gs_step = false;
 
   void validate() const;
+  // The first variant field set away from the plain loop ("order",
+  // "momentum", ...), or empty for the plain loop: the engines that run only
+  // the plain loop (hls/, rtl/) refuse a config that names one.
+  std::string variant_in_use() const;
 };
 
 struct GsStep {

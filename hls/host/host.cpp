@@ -113,6 +113,10 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
   const auto t0 = std::chrono::steady_clock::now();
   setup.validate();
   config.validate();
+  // The kernel runs the plain loop only (docs/architecture.md, section 8).
+  if (!config.variant_in_use().empty())
+    throw std::invalid_argument("hls host: the GS variant '" + config.variant_in_use() +
+                                "' is not in the fixed-point kernel; allowed: the plain loop (its default value)");
   const int n = setup.grid.n;
   const KernelInstance* inst = find_instance(n, widths);
   if (!inst) {

@@ -103,6 +103,22 @@ TEST(HlsConfig, HostRejectsUnsupportedRuns) {
   expect_error([&] { reconstruct_fixed(c.setup, cfg, c.truth.intensities, g); }, "gain");
 }
 
+// The kernel runs the plain loop only: a GS variant is refused by name, never
+// ignored (model/gs.hpp).
+TEST(HlsConfig, HostRejectsGsVariants) {
+  const test::Case c = test::make_case(4.0, 1, 1);
+  GsConfig order;
+  order.order = {3, 2, 1, 0};
+  expect_error([&] { reconstruct_fixed(c.setup, order, c.truth.intensities); }, "variant 'order'");
+  GsConfig relax;
+  relax.amplitude_relax = 1.5;
+  expect_error([&] { reconstruct_fixed(c.setup, relax, c.truth.intensities); }, "variant 'amplitude_relax'");
+  GsConfig step;
+  step.change_of_gs_step = true;
+  expect_error([&] { reconstruct_fixed(c.setup, step, c.truth.intensities); }, "variant 'change_of_gs_step'");
+  EXPECT_EQ(GsConfig{}.variant_in_use(), "");
+}
+
 TEST(HlsConfig, SupportedSetsAreConsistent) {
   const auto sizes = supported_sizes();
   for (int n : {32, 64, 128, 256, 512}) EXPECT_NE(std::find(sizes.begin(), sizes.end(), n), sizes.end()) << n;
