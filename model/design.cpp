@@ -1,5 +1,6 @@
 #include "model/design.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -22,7 +23,25 @@ void DesignInput::validate() const {
   require_positive("c_far", c_far, "");
 }
 
+double grid_needed(const Design& d, const DesignInput& in, double z_max) {
+  z_max = std::fabs(z_max);
+  const double beam_px = std::ceil((in.diameter + 2.0 * in.wavelength * z_max / d.r0) / d.dx - 1e-9);
+  const double alias_px = std::ceil(in.wavelength * z_max / (d.dx * d.dx) - 1e-9);
+  const double need = std::max(beam_px + std::fmod(beam_px, 2.0), alias_px);
+  if (!(need <= kMaxDesignGrid)) return std::isnan(need) ? INFINITY : need;
+  double p = 1.0;
+  while (p < need) p *= 2.0;
+  return p;
+}
+
 void fit_grid(Design& d, const DesignInput& in, double z_max) {
+  const double need = grid_needed(d, in, z_max);
+  if (!(need <= kMaxDesignGrid)) {
+    std::ostringstream s;
+    s << "grid for planes out to |z| = " << std::fabs(z_max) << " m at dx = " << d.dx << " m: needs n >= " << need
+      << "; allowed: n <= " << kMaxDesignGrid;
+    throw std::invalid_argument(s.str());
+  }
   z_max = std::fabs(z_max);
   d.far_beam_m = in.diameter + 2.0 * in.wavelength * z_max / d.r0;
   const int beam_px = static_cast<int>(std::ceil(d.far_beam_m / d.dx - 1e-9));
@@ -39,6 +58,19 @@ int next_power_of_two(int v) {
 
 std::vector<double> Design::planes() const { return {-z_near, z_near, -z_far, z_far}; }
 
+// Derived lengths must be finite and normal: an overflow (D = 1e308) or an
+// underflow to 0 would pass for a value and end as a plane at the pupil or a
+// grid of 1 pixel.
+static void require_length(const char* name, double v, const DesignInput& in) {
+  if (!(v >= 2.2250738585072014e-308) || !std::isfinite(v)) {
+    std::ostringstream s;
+    s << name << " = " << v << " from diameter = " << in.diameter << " m, wavelength = " << in.wavelength
+      << " m, D/r0 = " << in.d_r0 << ", px-per-r0 = " << in.px_per_r0
+      << ": must be a finite number > 0; allowed: inputs that keep it so";
+    throw std::invalid_argument(s.str());
+  }
+}
+
 Design design_sensor(const DesignInput& in) {
   in.validate();
   Design d;
@@ -47,6 +79,11 @@ Design design_sensor(const DesignInput& in) {
   d.z_far = in.c_far * in.diameter * in.diameter / in.wavelength;
   d.dx = d.r0 / in.px_per_r0;
   d.pupil_px = in.diameter / d.dx;
+  require_length("r0", d.r0, in);
+  require_length("Z_near", d.z_near, in);
+  require_length("Z_far", d.z_far, in);
+  require_length("dx", d.dx, in);
+  require_length("pupil px", d.pupil_px, in);
   fit_grid(d, in, d.z_far);
   if (in.px_per_r0 < 4.0) {
     std::ostringstream s;

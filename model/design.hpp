@@ -45,8 +45,19 @@ struct Design {
 
 Design design_sensor(const DesignInput& in);
 
+// The largest grid side the calculator gives (2^30): past it N^2 no longer
+// fits the index types, so such a design is refused rather than wrapped.
+constexpr double kMaxDesignGrid = 1073741824.0;
+
+// The grid side fit_grid chooses for planes out to |z| = z_max, computed in
+// doubles so that it is exact (a power of two) however far the plane; above
+// kMaxDesignGrid it is only a lower bound, and infinite when not finite.
+// d needs r0 and dx.
+double grid_needed(const Design& d, const DesignInput& in, double z_max);
+
 // Size the beam, detector crop and grid of `d` for planes out to |z| = z_max
 // (design_sensor does this for Z_far; a user's own plane list may reach further).
+// Throws std::invalid_argument when the grid would exceed kMaxDesignGrid.
 void fit_grid(Design& d, const DesignInput& in, double z_max);
 
 double fresnel_number(double diameter, double wavelength, double z);

@@ -26,6 +26,10 @@ Measurement simulate_screen_measurement(const SensorSetup& setup, int oversample
 
 Grid fine_grid(const SensorSetup& setup, int oversample) {
   check_oversample(oversample);
+  // K N must stay an int (and (K N)^2 an index).
+  if (setup.grid.n > 65536 * 16 / oversample)
+    throw std::invalid_argument("oversampled grid " + std::to_string(oversample) + " x " +
+                                std::to_string(setup.grid.n) + ": allowed: K n <= 1048576");
   return Grid{setup.grid.n * oversample, setup.grid.dx / oversample, setup.grid.wavelength};
 }
 

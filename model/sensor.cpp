@@ -23,6 +23,9 @@ void SensorSetup::validate() const {
     fail(s.str());
   }
   if (planes.empty()) fail("planes: at least one measurement plane is needed");
+  if (planes.size() > static_cast<std::size_t>(kMaxPlanes))
+    fail("planes: " + std::to_string(planes.size()) + " measurement planes; allowed: 1 to " +
+         std::to_string(kMaxPlanes));
   for (std::size_t i = 0; i < planes.size(); ++i) {
     std::ostringstream s;
     if (!std::isfinite(planes[i])) {

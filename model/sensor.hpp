@@ -11,6 +11,11 @@
 
 namespace nlcwfs {
 
+// The most measurement planes a setup holds: one limit for the simulator,
+// the reconstructor and the files between them (the fixed-point kernel holds
+// fewer, hls/params.hpp).
+constexpr int kMaxPlanes = 64;
+
 struct SensorSetup {
   Grid grid;                    // detector pitch dx, N, wavelength
   double diameter = 0.5;        // pupil diameter D, m
@@ -19,7 +24,7 @@ struct SensorSetup {
   double photons = 1e7;         // photons in the pupil summed over all planes
 
   // Throws std::invalid_argument naming the bad value and what is allowed:
-  // planes non-empty, none at z = 0, none repeated; pupil inside the grid;
+  // 1 to kMaxPlanes planes, none at z = 0, none repeated; pupil inside the grid;
   // crop even and <= N.
   void validate() const;
 

@@ -1,6 +1,8 @@
 #include "apps/io/atomic_file.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -17,7 +19,7 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   if (std::rename(temp_.c_str(), target_.c_str()) != 0)
-    throw std::runtime_error("cannot write '" + target_ + "': rename from '" + temp_ + "' failed");
+    throw std::runtime_error("cannot write '" + target_ + "': " + std::strerror(errno));
   committed_ = true;
 }
 

@@ -67,6 +67,13 @@ json load_json(const std::string& path, const std::string& text) {
     const size_t id_end = what.find("] ");
     if (id_end != std::string::npos) what.erase(0, id_end + 2);
     throw std::invalid_argument("config file " + quoted(path) + ": JSON " + what);
+  } catch (const json::exception& e) {
+    // out_of_range.406: a number past the range of a double (1e999).
+    std::string what = e.what();
+    const size_t id_end = what.find("] ");
+    if (id_end != std::string::npos) what.erase(0, id_end + 2);
+    throw std::invalid_argument("config file " + quoted(path) + ": " + what +
+                                "; allowed: numbers within the range of a double");
   }
   if (!config.is_object())
     throw std::invalid_argument("config file " + quoted(path) + ": the top level is a JSON " +

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <set>
@@ -149,49 +150,77 @@ void write_card(fitsfile* f, const std::string& path, const Card& card) {
   if (status) fail_write(path, "header key " + quoted(card.key), status);
 }
 
-// Hands out plane p (x fastest, nx * ny doubles) to the writer.
-using PlaneSource = std::function<const double*(long p)>;
+}  // namespace
 
-// Write nplanes planes of ny x nx; a 2-D image when `cube` is false. Each
-// plane is checked just before it is written, so bad data found late still
-// leaves no file (AtomicFile removes the temporary).
-void write_fits(const std::string& path, long nx, long ny, long nplanes, bool cube,
-                const std::vector<Card>& header, const PlaneSource& plane) {
+// The writer behind write_image, write_cube, write_field and CubeWriter: the
+// header first, then the planes one at a time. Each plane is checked just
+// before it is written, so bad data found late still leaves no file
+// (AtomicFile removes the temporary).
+struct CubeWriter::Impl {
+  std::string path;
+  long nx = 0, ny = 0, nplanes = 0, written = 0;
+  bool cube = true;
+  AtomicFile out;
+  FitsPtr file;
+
+  Impl(const std::string& p, long x, long y, long planes, bool is_cube, const std::vector<Card>& header)
+      : path(p), nx(x), ny(y), nplanes(planes), cube(is_cube), out(p) {
+    fitsfile* raw = nullptr;
+    int status = 0;
+    fits_create_diskfile(&raw, out.temp_path().c_str(), &status);
+    if (status) fail_write(path, "cannot create " + ("'" + out.temp_path() + "'"), status);
+    file.reset(raw);
+    long axes[3] = {nx, ny, nplanes};
+    fits_create_img(file.get(), DOUBLE_IMG, cube ? 3 : 2, axes, &status);
+    if (status) fail_write(path, "image header", status);
+    for (const Card& card : header) write_card(file.get(), path, card);
+  }
+
+  void write(const double* data) {
+    const long n = nx * ny, p = written;
+    if (long bad = first_nonfinite(data, n); bad >= 0)
+      throw std::invalid_argument("cannot write " + ("'" + path + "'") + ": value " + value_text(data[bad]) + " at " +
+                                  where(cube ? p : -1, bad, nx) + "; only finite values can be written");
+    int status = 0;
+    LONGLONG first[3] = {1, 1, p + 1};
+    fits_write_pixll(file.get(), TDOUBLE, first, n, const_cast<double*>(data), &status);
+    if (status) fail_write(path, "pixel data", status);
+    ++written;
+  }
+
+  void commit() {
+    if (written != nplanes)
+      throw std::logic_error("cannot write " + ("'" + path + "'") + ": " + std::to_string(written) + " of " +
+                             std::to_string(nplanes) + " planes written");
+    // Close before the rename, so the data are flushed and errors seen.
+    int status = 0;
+    fits_close_file(file.release(), &status);
+    if (status) fail_write(path, "closing the file", status);
+    out.commit();
+  }
+};
+
+namespace {
+
+// Checks shape and header before anything is created.
+void check_layout(const std::string& path, long nx, long ny, long nplanes, bool cube, const std::vector<Card>& header) {
   if (nx < 1 || ny < 1 || nplanes < 1)
     throw std::invalid_argument("cannot write " + quoted(path) + ": empty data of shape " +
                                 shape_text(cube ? std::vector<long>{nx, ny, nplanes} : std::vector<long>{nx, ny}) +
                                 "; every axis must be >= 1");
   for (const Card& card : header) check_card(path, card);
+}
 
-  AtomicFile out(path);
-  FitsPtr file;
-  {
-    fitsfile* raw = nullptr;
-    int status = 0;
-    fits_create_diskfile(&raw, out.temp_path().c_str(), &status);
-    if (status) fail_write(path, "cannot create " + quoted(out.temp_path()), status);
-    file.reset(raw);
-  }
-  int status = 0;
-  long axes[3] = {nx, ny, nplanes};
-  fits_create_img(file.get(), DOUBLE_IMG, cube ? 3 : 2, axes, &status);
-  if (status) fail_write(path, "image header", status);
-  for (const Card& card : header) write_card(file.get(), path, card);
+// Hands out plane p (x fastest, nx * ny doubles) to the writer.
+using PlaneSource = std::function<const double*(long p)>;
 
-  const long n = nx * ny;
-  for (long p = 0; p < nplanes; ++p) {
-    const double* data = plane(p);
-    if (long bad = first_nonfinite(data, n); bad >= 0)
-      throw std::invalid_argument("cannot write " + quoted(path) + ": value " + value_text(data[bad]) + " at " +
-                                  where(cube ? p : -1, bad, nx) + "; only finite values can be written");
-    LONGLONG first[3] = {1, 1, p + 1};
-    fits_write_pixll(file.get(), TDOUBLE, first, n, const_cast<double*>(data), &status);
-    if (status) fail_write(path, "pixel data", status);
-  }
-  // Close before the rename, so the data are flushed and errors seen.
-  fits_close_file(file.release(), &status);
-  if (status) fail_write(path, "closing the file", status);
-  out.commit();
+// Write nplanes planes of ny x nx; a 2-D image when `cube` is false.
+void write_fits(const std::string& path, long nx, long ny, long nplanes, bool cube,
+                const std::vector<Card>& header, const PlaneSource& plane) {
+  check_layout(path, nx, ny, nplanes, cube, header);
+  CubeWriter::Impl w(path, nx, ny, nplanes, cube, header);
+  for (long p = 0; p < nplanes; ++p) w.write(plane(p));
+  w.commit();
 }
 
 // Open `path` on the first HDU that holds image data (a primary HDU may be
@@ -201,6 +230,9 @@ FitsPtr open_data_hdu(const std::string& path) {
   // cfitsio's "could not open the named file".
   if (::access(path.c_str(), R_OK) != 0)
     throw std::invalid_argument("cannot read " + quoted(path) + ": " + std::strerror(errno));
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::invalid_argument("cannot read " + quoted(path) + ": it is a folder; expected a FITS file");
   fitsfile* raw = nullptr;
   int status = 0;
   fits_open_diskfile(&raw, path.c_str(), READONLY, &status);
@@ -221,13 +253,28 @@ FitsPtr open_data_hdu(const std::string& path) {
   }
 }
 
-// Axis lengths in FITS order (NAXIS1 first).
+// Axis lengths in FITS order (NAXIS1 first), checked against the file: the
+// data the header promises must be there before anything is allocated for
+// them (a few bytes of header could otherwise claim gigabytes).
 std::vector<long> image_axes(fitsfile* f, const std::string& path) {
-  int status = 0, naxis = 0;
+  int status = 0, naxis = 0, bitpix = 0;
   fits_get_img_dim(f, &naxis, &status);
   std::vector<long> axes(static_cast<size_t>(naxis));
   if (naxis > 0) fits_get_img_size(f, naxis, axes.data(), &status);
+  fits_get_img_type(f, &bitpix, &status);
+  LONGLONG head = 0, data = 0, end = 0;
+  fits_get_hduaddrll(f, &head, &data, &end, &status);
   if (status) fail_read(path, "image size", status);
+  double bytes = std::abs(bitpix) / 8.0;
+  for (long a : axes) bytes *= static_cast<double>(a);
+  std::error_code ec;
+  const double size = static_cast<double>(std::filesystem::file_size(path, ec));
+  int compressed = fits_is_compressed_image(f, &status);  // a table underneath: sizes differ
+  if (!ec && !compressed && static_cast<double>(data) + bytes > size)
+    throw std::invalid_argument(quoted(path) + ": the header promises data of shape " + shape_text(axes) + ", " +
+                                std::to_string(std::abs(bitpix) / 8) + " bytes each (" + number_text(bytes) +
+                                " bytes), but the file holds " + number_text(size - static_cast<double>(data)) +
+                                " bytes after its header: truncated or not a FITS image");
   return axes;
 }
 
@@ -306,16 +353,10 @@ Image read_image(const std::string& path, Shape shape) {
 }
 
 std::vector<Image> read_cube(const std::string& path, Shape shape, long planes) {
-  FitsPtr file = open_data_hdu(path);
-  const std::vector<long> axes = image_axes(file.get(), path);
-  const std::string p_text = planes > 0 ? std::to_string(planes) : "P";
-  const std::string yx_text = shape == Shape::square ? "N, N" : "Ny, Nx";
-  const std::string expected = "an image cube of shape (" + p_text + ", " + yx_text + ")";
-  if (axes.size() != 3 || (planes > 0 && axes[2] != planes) || (shape == Shape::square && axes[0] != axes[1]))
-    fail_shape(path, expected, axes);
+  const CubeReader reader(path, shape, planes);
   std::vector<Image> out;
-  out.reserve(static_cast<size_t>(axes[2]));
-  for (long p = 0; p < axes[2]; ++p) out.push_back(read_plane(file.get(), path, axes[0], axes[1], p, true));
+  out.reserve(static_cast<size_t>(reader.planes()));
+  for (long p = 0; p < reader.planes(); ++p) out.push_back(reader.read(p));
   return out;
 }
 
@@ -412,6 +453,47 @@ std::string read_key_string(const std::string& path, const std::string& key) {
   const CardValue& v = find_key(header, path, key);
   if (const std::string* s = std::get_if<std::string>(&v)) return *s;
   throw std::invalid_argument(quoted(path) + ": header key " + quoted(key) + " is a number; expected a string");
+}
+
+CubeWriter::CubeWriter(const std::string& path, long nx, long ny, long planes, const std::vector<Card>& header) {
+  check_layout(path, nx, ny, planes, true, header);
+  impl_ = std::make_unique<Impl>(path, nx, ny, planes, true, header);
+}
+
+CubeWriter::~CubeWriter() = default;
+
+void CubeWriter::write(const Image& plane) {
+  if (plane.cols() != impl_->nx || plane.rows() != impl_->ny)
+    throw std::invalid_argument("cannot write " + ("'" + impl_->path + "'") + ": plane " + std::to_string(impl_->written) +
+                                " has shape " + shape_text({plane.cols(), plane.rows()}) + ", the cube's are " +
+                                shape_text({impl_->nx, impl_->ny}));
+  if (impl_->written >= impl_->nplanes)
+    throw std::logic_error("cannot write " + ("'" + impl_->path + "'") + ": more planes than the " +
+                           std::to_string(impl_->nplanes) + " of the cube");
+  impl_->write(plane.data());
+}
+
+void CubeWriter::commit() { impl_->commit(); }
+
+CubeReader::CubeReader(const std::string& path, Shape shape, long planes) : path_(path) {
+  FitsPtr file = open_data_hdu(path);
+  axes_ = image_axes(file.get(), path);
+  const std::string p_text = planes > 0 ? std::to_string(planes) : "P";
+  const std::string yx_text = shape == Shape::square ? "N, N" : "Ny, Nx";
+  if (axes_.size() != 3 || (planes > 0 && axes_[2] != planes) || (shape == Shape::square && axes_[0] != axes_[1]))
+    fail_shape(path, "an image cube of shape (" + p_text + ", " + yx_text + ")", axes_);
+  file_ = file.release();
+}
+
+CubeReader::~CubeReader() { FitsCloser()(static_cast<fitsfile*>(file_)); }
+
+Image CubeReader::read(long p) const {
+  return read_plane(static_cast<fitsfile*>(file_), path_, axes_[0], axes_[1], p, true);
+}
+
+std::vector<long> data_shape(const std::string& path) {
+  FitsPtr file = open_data_hdu(path);
+  return image_axes(file.get(), path);
 }
 
 }  // namespace nlcwfs::io

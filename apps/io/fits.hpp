@@ -8,11 +8,13 @@
 // imaginary part.
 //
 // Writers go through AtomicFile, so a failed write leaves no file behind.
-// Readers validate at the boundary: the shape found against the one expected
-// and every value finite; errors are std::invalid_argument naming the file.
+// Readers validate at the boundary: the shape found against the one expected,
+// the file's size against the shape its header gives (before allocating) and
+// every value finite; errors are std::invalid_argument naming the file.
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -64,6 +66,46 @@ std::vector<Image> read_cube(const std::string& path, Shape shape = Shape::any, 
 
 // Read a (2, N, N) cube as a complex field.
 Field read_field(const std::string& path);
+
+// A cube written plane by plane, so that a run's screens need not all be in
+// memory: shape and header first, then write() each plane in order, then
+// commit(); destroyed without commit(), no file is left (as write_cube).
+class CubeWriter {
+ public:
+  CubeWriter(const std::string& path, long nx, long ny, long planes, const std::vector<Card>& header = {});
+  ~CubeWriter();
+  CubeWriter(const CubeWriter&) = delete;
+  CubeWriter& operator=(const CubeWriter&) = delete;
+  void write(const Image& plane);  // the next plane; same errors as write_cube
+  void commit();                   // after the last plane
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// A cube read plane by plane; the shape (and the file's size against it) is
+// checked on opening, as read_cube does.
+class CubeReader {
+ public:
+  CubeReader(const std::string& path, Shape shape = Shape::any, long planes = 0);
+  ~CubeReader();
+  CubeReader(const CubeReader&) = delete;
+  CubeReader& operator=(const CubeReader&) = delete;
+  long planes() const { return axes_[2]; }
+  long side() const { return axes_[0]; }  // NAXIS1 (x)
+  Image read(long p) const;               // plane p, checked finite
+
+ private:
+  std::string path_;
+  std::vector<long> axes_;
+  void* file_ = nullptr;  // fitsfile*
+};
+
+// The data axes of the first HDU holding data, FITS order (NAXIS1 first),
+// checked against the file's size; no pixel is read.
+std::vector<long> data_shape(const std::string& path);
 
 // The user keywords of the first HDU holding data.
 Header read_header(const std::string& path);

@@ -2,7 +2,10 @@
 # nlcwfs_hls brings the fixed-point C model (reconstruct --engine fixed, compare).
 file(GLOB NLCWFS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(nlcwfs ${NLCWFS_APP_SOURCES})
-target_link_libraries(nlcwfs PRIVATE nlcwfs_io nlcwfs_model nlcwfs_hls CLI11::CLI11 nlohmann_json::nlohmann_json nlcwfs_warnings)
+# Threads: signals are taken by a thread of their own (interrupt.hpp).
+find_package(Threads REQUIRED)
+target_link_libraries(nlcwfs PRIVATE nlcwfs_io nlcwfs_model nlcwfs_hls CLI11::CLI11 nlohmann_json::nlohmann_json nlcwfs_warnings
+                      Threads::Threads)
 # nlcwfs cosim runs the Verilated RTL (testbench/cosim/) when Verilator was found.
 if(TARGET nlcwfs_cosim)
   target_link_libraries(nlcwfs PRIVATE nlcwfs_cosim)

@@ -24,6 +24,7 @@
 #include "apps/nlcwfs/job.hpp"
 #include "apps/nlcwfs/options.hpp"
 #include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/typed_flags.hpp"
 #include "hls/host/host.hpp"
 #include "hls/host/host_run.hpp"
 #include "model/evaluate.hpp"
@@ -195,9 +196,11 @@ void register_cosim(CLI::App& app) {
   CLI::App* c = app.add_subcommand("cosim", "The RTL (Verilated) against the C model on simulated screens");
   add_sensor_flags(c, o->sensor);
   c->add_flag("--json", o->out.json, "Print the results as JSON");
-  c->add_option("--trace", o->trace, "Write an FST waveform of the first screen's RTL run to this file");
-  c->add_option("--stall-in", o->stall_in, "Probability that TVALID of the detector stream is low in a cycle");
-  c->add_option("--stall-out", o->stall_out, "Probability that TREADY of the phase stream is low in a cycle");
+  add_text(c, "--trace", o->trace, "Write an FST waveform of the first screen's RTL run to this file");
+  add_real(c, "--stall-in", o->stall_in, "Probability that TVALID of the detector stream is low in a cycle",
+           Bounds::at_least(0.0, 0.95));
+  add_real(c, "--stall-out", o->stall_out, "Probability that TREADY of the phase stream is low in a cycle",
+           Bounds::at_least(0.0, 0.95));
   c->callback([o] { run_cosim(*o); });
 }
 

@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/nlcwfs/commands.hpp"
+#include "apps/nlcwfs/flag_origin.hpp"
 #include "apps/nlcwfs/options.hpp"
+#include "apps/nlcwfs/typed_flags.hpp"
 
 namespace nlcwfs::app {
 namespace {
@@ -18,16 +20,14 @@ struct DesignOptions {
 };
 
 void run_design(const DesignOptions& o) {
-  DesignInput in;
-  in.diameter = o.diameter;
-  in.wavelength = o.wavelength;
-  in.d_r0 = o.d_r0;
-  in.px_per_r0 = o.px_per_r0;
-  const Design d = design_sensor(in);
-  const std::vector<double> to_d = parse_number_list("to-diameters", o.to_diameters);
-  for (double v : to_d)
-    if (!(v > 0.0))
-      throw std::invalid_argument("to-diameters: " + std::to_string(v) + " m is not allowed; diameters must be > 0");
+  // The sensor flags' checks, so a bad derived value is named by its flags.
+  SensorOptions so;
+  so.diameter = o.diameter;
+  so.wavelength = o.wavelength;
+  so.d_r0 = o.d_r0;
+  so.px_per_r0 = o.px_per_r0;
+  const Design d = so.design();
+  const std::vector<double> to_d = parse_number_list(flag_label("--to-diameters"), o.to_diameters);
 
   nlohmann::json j;
   j["diameter_m"] = o.diameter;
@@ -79,12 +79,12 @@ void run_design(const DesignOptions& o) {
 void register_design(CLI::App& app) {
   auto o = std::make_shared<DesignOptions>();
   CLI::App* c = app.add_subcommand("design", "Plane distances, pitch and grid for a telescope");
-  c->add_option("--diameter", o->diameter, "Pupil diameter D, m")->capture_default_str();
-  c->add_option("--wavelength", o->wavelength, "Wavelength, m")->capture_default_str();
-  c->add_option("--dr0", o->d_r0, "D / r0")->capture_default_str();
-  c->add_option("--px-per-r0", o->px_per_r0, "Detector pixels per r0")->capture_default_str();
-  c->add_option("--to-diameters", o->to_diameters, "Diameters (m) for the conversion table, comma-separated")
-      ->capture_default_str();
+  add_real(c, "--diameter", o->diameter, "Pupil diameter D, m", Bounds::positive());
+  add_real(c, "--wavelength", o->wavelength, "Wavelength, m", Bounds::positive());
+  add_real(c, "--dr0", o->d_r0, "D / r0", Bounds::positive());
+  add_real(c, "--px-per-r0", o->px_per_r0, "Detector pixels per r0", Bounds::positive());
+  add_list(c, "--to-diameters", o->to_diameters, "Diameters (m) for the conversion table, comma-separated",
+           Bounds::positive());
   c->add_flag("--json", o->json, "Print the design as JSON");
   c->callback([o] { run_design(*o); });
 }

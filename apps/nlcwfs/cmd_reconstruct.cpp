@@ -9,6 +9,8 @@
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/engine.hpp"
 #include "apps/nlcwfs/job.hpp"
+#include "apps/nlcwfs/memory_limit.hpp"
+#include "apps/nlcwfs/typed_flags.hpp"
 
 namespace nlcwfs::app {
 namespace {
@@ -33,6 +35,7 @@ void run_reconstruct(const ReconstructOptions& o, bool save_simulation) {
   const GsConfig gs = o.sensor.gs();
   // Reject an unsupported size or widths before any simulation work.
   if (fixed && o.in.empty()) check_fixed_supported(o.sensor.setup().grid.n, o.widths.widths);
+  if (o.in.empty()) check_run_memory(o.sensor.setup(), o.sensor.oversample, true);
   OutputFolder folder(o.out.out);
   const Simulation sim = o.in.empty() ? simulate_screens(o.sensor) : read_simulation(o.in);
   if (fixed) check_fixed_supported(sim.setup.grid.n, o.widths.widths);
@@ -54,10 +57,9 @@ void run_reconstruct(const ReconstructOptions& o, bool save_simulation) {
 void add_reconstruct_flags(CLI::App* c, ReconstructOptions& o) {
   add_sensor_flags(c, o.sensor);
   add_output_flags(c, o.out, "Output folder");
-  c->add_option("--engine", o.engine, "Reconstruction engine: double (model/) or fixed (hls/ C model)")
-      ->capture_default_str();
+  add_text(c, "--engine", o.engine, "Reconstruction engine: double (model/) or fixed (hls/ C model)");
   add_width_flags(c, o.widths);
-  c->add_option("--initial", o.initial, "Initial pupil phase, FITS N x N in rad (default: flat)");
+  add_text(c, "--initial", o.initial, "Initial pupil phase, FITS N x N in rad (default: flat)");
 }
 
 }  // namespace
@@ -66,7 +68,7 @@ void register_reconstruct(CLI::App& app) {
   auto o = std::make_shared<ReconstructOptions>();
   CLI::App* c = app.add_subcommand("reconstruct", "Reconstruct the pupil phase with the multi-plane GS loop");
   add_reconstruct_flags(c, *o);
-  c->add_option("--in", o->in, "Folder written by nlcwfs simulate (default: simulate from the sensor flags)");
+  add_text(c, "--in", o->in, "Folder written by nlcwfs simulate (default: simulate from the sensor flags)");
   o->out.out = "reconstruction";
   c->callback([o] { run_reconstruct(*o, false); });
 }

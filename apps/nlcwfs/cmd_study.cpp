@@ -15,6 +15,7 @@
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/job.hpp"
 #include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/typed_flags.hpp"
 #include "model/random.hpp"
 
 namespace nlcwfs::app {
@@ -232,8 +233,8 @@ void register_study(CLI::App& app) {
   o->sensor.screens = 16;  // before the flags, so --help shows it
   add_sensor_flags(c, o->sensor);
   add_output_flags(c, o->out, "Output folder");
-  c->add_option("--trials", o->trials, "placement: number of random four-plane sets")->capture_default_str();
-  c->add_option("--sampling", o->sampling, "sampling: px per r0 values, comma-separated")->capture_default_str();
+  add_integer(c, "--trials", o->trials, "placement: number of random four-plane sets", 1, 100000);
+  add_list(c, "--sampling", o->sampling, "sampling: px per r0 values, comma-separated", Bounds::positive());
   o->out.out = "study";
   c->callback([o] { run_study(*o); });
 }

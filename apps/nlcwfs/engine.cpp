@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/typed_flags.hpp"
 
 namespace nlcwfs::app {
 
@@ -19,12 +20,12 @@ std::string WidthFlags::given_name() const {
 }
 
 void add_width_flags(CLI::App* c, WidthFlags& w) {
-  w.data = c->add_option("--data-bits", w.widths.data_bits, "Fixed engine: data word, bits (built widths only)")
-               ->capture_default_str();
-  w.coef = c->add_option("--coef-bits", w.widths.coef_bits, "Fixed engine: coefficient word, bits (built widths only)")
-               ->capture_default_str();
-  w.cordic = c->add_option("--cordic-iters", w.widths.cordic_iters, "Fixed engine: CORDIC iterations (built only)")
-                 ->capture_default_str();
+  // The built widths are checked later (check_fixed_supported); here the kind and a sane range.
+  w.data = add_integer(c, "--data-bits", w.widths.data_bits, "Fixed engine: data word, bits (built widths only)", 1, 1024);
+  w.coef = add_integer(c, "--coef-bits", w.widths.coef_bits, "Fixed engine: coefficient word, bits (built widths only)",
+                       1, 1024);
+  w.cordic = add_integer(c, "--cordic-iters", w.widths.cordic_iters, "Fixed engine: CORDIC iterations (built only)", 1,
+                         1024);
 }
 
 void check_engine(const std::string& engine) {

@@ -8,7 +8,9 @@
 
 #include "apps/io/atomic_file.hpp"
 #include "apps/nlcwfs/pictures.hpp"
+#include "apps/nlcwfs/memory_limit.hpp"
 #include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/screen_header.hpp"
 #include "model/phase_screen.hpp"
 #include "model/propagator.hpp"
 #include "model/pupil.hpp"
@@ -26,6 +28,7 @@ std::string screen_file(const std::string& stem, int s) {
 Simulation simulate_screens(const SensorOptions& o) {
   Simulation sim;
   sim.setup = o.setup();
+  check_run_memory(sim.setup, o.oversample, false);
   const FftBackend fft = parse_fft_backend(o.fft);
   const ScreenParams sp = o.screen_params();
   // Warnings depend on |z| only: say each once.
@@ -86,28 +89,24 @@ Simulation read_simulation(const std::string& folder) {
   if (files.empty()) throw std::invalid_argument("--in '" + folder + "': holds no intensities_sNNN.fits");
 
   Simulation sim;
-  const std::string& f0 = files[0];
-  SensorSetup& s = sim.setup;
-  s.grid.dx = io::read_key_double(f0, "DX");
-  s.grid.wavelength = io::read_key_double(f0, "WAVELEN");
-  s.diameter = io::read_key_double(f0, "DIAM");
-  s.detector_px = int(io::read_key_long(f0, "DETPX"));
-  s.photons = io::read_key_double(f0, "PHOTONS");
-  const long p = io::read_key_long(f0, "NPLANES");
-  if (p < 1 || p > 64) throw std::invalid_argument("'" + f0 + "': NPLANES = " + std::to_string(p) + ", allowed 1-64");
-  for (long k = 1; k <= p; ++k) s.planes.push_back(io::read_key_double(f0, "Z" + std::to_string(k)));
-
+  // Every screen's header is checked on its own and against the first's.
+  const ScreenHeader first = read_screen_header(files[0]);
+  // Before any pixel is read: the folder's screens are all held (read_cube).
+  check_memory(double(files.size()) * 8.0 * double(first.setup.planes.size()) * first.setup.grid.n *
+                       double(first.setup.grid.n) +
+                   reconstruction_bytes(first.setup),
+               "reconstructing --in '" + folder + "' (" + std::to_string(files.size()) + " screens)");
+  sim.setup = first.setup;
+  const SensorSetup& s = sim.setup;
+  for (const auto& w : first.warnings) std::cerr << "nlcwfs: warning: " << w << "\n";
   for (const std::string& f : files) {
+    const ScreenHeader h = f == files[0] ? first : read_screen_header(f);
+    require_same_setup(first, files[0], h, f);
     Measurement m;
-    m.intensities = io::read_cube(f, io::Shape::square, p);
-    if (s.grid.n == 0) s.grid.n = int(m.intensities[0].rows());
-    if (m.intensities[0].rows() != s.grid.n)
-      throw std::invalid_argument("'" + f + "': planes are " + std::to_string(m.intensities[0].rows()) +
-                                  " px, the first file's are " + std::to_string(s.grid.n));
+    m.intensities = io::read_cube(f, io::Shape::square, long(s.planes.size()));
     sim.screens.push_back(std::move(m));
-    sim.seeds.push_back(std::uint64_t(io::read_key_long(f, "SEED")));
+    sim.seeds.push_back(h.seed);
   }
-  s.validate();
 
   const std::string truth = folder + "/true_phase.fits";
   sim.has_truth = fs::exists(truth);

@@ -3,12 +3,15 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/config_args.hpp"
+#include "apps/nlcwfs/interrupt.hpp"
 
 int main(int argc, char** argv) {
+  nlcwfs::app::install_interrupt_handling();  // before any other thread exists
   CLI::App app{"nlcwfs: nonlinear curvature wavefront sensor reconstructor"};
   app.require_subcommand(1);
   // The last value given wins: config-file flags come first, the command line after.
@@ -43,6 +46,11 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "nlcwfs: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // The estimate (memory_limit.hpp) let the run start, and the system then had less.
+    std::cerr << "nlcwfs: failed: out of memory while running; allowed: a smaller grid, fewer planes, or a lower "
+                 "--max-memory so the run is refused before it starts\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "nlcwfs: failed: " << e.what() << "\n";
     return 1;

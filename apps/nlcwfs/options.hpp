@@ -3,6 +3,11 @@
 // built-in configuration: D = 0.5 m, lambda = 532 nm, D/r0 = 8, 4 px per r0,
 // truth at 4x oversampling, symmetric four planes from the design calculator,
 // one seeded screen.
+//
+// Each flag is range-checked when it is parsed (typed_flags.hpp); what the
+// flags build together (r0, the plane distances, the pitch, the grid) is
+// checked by design() and setup(), and a bad result is named by the flags it
+// came from (docs/usage.md, "Limits").
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -10,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/nlcwfs/strict_number.hpp"
 #include "model/design.hpp"
 #include "model/fft.hpp"
 #include "model/gs.hpp"
@@ -18,6 +24,15 @@
 #include "model/sensor.hpp"
 
 namespace nlcwfs::app {
+
+// The largest grid side of simulate, reconstruct, run, study, compare.
+constexpr int kMaxGrid = 8192;
+constexpr int kMaxScreens = 100000;
+// Photons in the pupil: beyond these the field's energies (products of two
+// sums of |U|^2) leave the range of a double, and the Strehl would be NaN.
+constexpr double kMinPhotons = 1e-30, kMaxPhotons = 1e30;
+// The Poisson generator's largest mean (model/random.hpp).
+constexpr double kMaxPoissonPhotons = 4503599627370496.0;  // 2^52
 
 struct SensorOptions {
   double diameter = 0.5;
@@ -55,9 +70,6 @@ struct OutputOptions {
 };
 
 void add_sensor_flags(CLI::App* cmd, SensorOptions& o);
-
-// "-47e3,47e3" -> {-47000, 47000}; throws naming the item that is not a number.
-std::vector<double> parse_number_list(const std::string& name, const std::string& text);
 void add_output_flags(CLI::App* cmd, OutputOptions& o, const std::string& out_help);
 
 }  // namespace nlcwfs::app

@@ -192,12 +192,12 @@ TEST_F(Cli, BadPlanesExitTwoNamingThePlane) {
 TEST_F(Cli, BadOpticsExitTwoNamingTheValue) {
   expect_bad(fast({"simulate", "--wavelength", "0", "--out", "o"}), "wavelength = 0");
   expect_bad(fast({"simulate", "--wavelength", "-5e-07", "--out", "o"}), "wavelength = -5e-07");
-  expect_bad(fast({"reconstruct", "--dr0", "0", "--out", "o"}), "D/r0 = 0");
-  expect_bad(fast({"run", "--dr0", "-3", "--out", "o"}), "D/r0 = -3");
+  expect_bad(fast({"reconstruct", "--dr0", "0", "--out", "o"}), "--dr0 = 0");
+  expect_bad(fast({"run", "--dr0", "-3", "--out", "o"}), "--dr0 = -3");
   expect_bad(fast({"simulate", "--diameter", "0", "--out", "o"}), "diameter = 0");
   expect_bad(fast({"simulate", "--px-per-r0", "0", "--out", "o"}), "px-per-r0 = 0");
   expect_bad({"design", "--wavelength", "-1e-06"}, "wavelength = -1e-06");
-  expect_bad({"design", "--dr0", "0"}, "D/r0 = 0");
+  expect_bad({"design", "--dr0", "0"}, "--dr0 = 0");
   expect_bad({"design", "--to-diameters", "1,x"}, "'x'");
   expect_bad({"screen", "--r0", "0", "--out", "s.fits"}, "r0 = 0");
   expect_bad({"screen", "--n", "63", "--out", "s.fits"}, "n = 63");
@@ -219,9 +219,9 @@ TEST_F(Cli, BadLoopAndRunSettingsExitTwo) {
   expect_bad({"simulate", "--oversample", "0", "--out", "o"}, "oversample = 0");
   expect_bad(fast({"simulate", "--screens", "0", "--out", "o"}), "screens = 0");
   expect_bad(fast({"simulate", "--photons", "-5", "--out", "o"}), "photons = -5");
-  expect_bad(fast({"simulate", "--read-noise", "-1", "--out", "o"}), "read noise = -1");
+  expect_bad(fast({"simulate", "--read-noise", "-1", "--out", "o"}), "--read-noise = -1");
   expect_bad(fast({"reconstruct", "--engine", "fpga", "--out", "o"}), "'fpga'");
-  expect_bad({"propagate", "--in", "f.fits", "--z", "nan", "--dx", "1e-3", "--out", "g.fits"}, "z = nan");
+  expect_bad({"propagate", "--in", "f.fits", "--z", "nan", "--dx", "1e-3", "--out", "g.fits"}, "--z = 'nan'");
 }
 
 TEST_F(Cli, PropagateRefusesBadFieldFiles) {
@@ -254,7 +254,7 @@ TEST_F(Cli, ReconstructRefusesBadSimulationFolders) {
   // The header says three planes, the cube holds four.
   fs::copy(path("sim"), path("three"));
   set_key(path("three/intensities_s000.fits"), "NPLANES", 3);
-  expect_bad({"reconstruct", "--in", "three", "--out", "rec", "--max-iter", "2"}, "(4, 128, 128)");
+  expect_bad({"reconstruct", "--in", "three", "--out", "rec", "--max-iter", "2"}, "'NPLANES' = 3");
 
   // A truth cube of the wrong shape (2-D instead of (S, N, N)).
   fs::copy(path("sim"), path("flat"));
@@ -281,7 +281,7 @@ TEST_F(Cli, BadConfigExitsTwoNamingTheKey) {
   std::ofstream(path("kind.json")) << R"({"seed": {"a": 1}})";
   expect_bad({"simulate", "--config", "kind.json", "--out", "o"}, "'seed'");
   std::ofstream(path("value.toml")) << "oversample = 1\ndr0 = -2.0\n";
-  expect_bad({"simulate", "--config", "value.toml", "--out", "o"}, "D/r0 = -2");
+  expect_bad({"simulate", "--config", "value.toml", "--out", "o"}, "config 'value.toml': dr0 = -2");
   std::ofstream(path("syntax.json")) << R"({"max-iter": 3,)";
   expect_bad({"simulate", "--config", "syntax.json", "--out", "o"}, "syntax.json");
   std::ofstream(path("c.yaml")) << "seed: 1\n";
