@@ -98,12 +98,16 @@ Simulation read_simulation(const std::string& folder) {
                "reconstructing --in '" + folder + "' (" + std::to_string(files.size()) + " screens)");
   sim.setup = first.setup;
   const SensorSetup& s = sim.setup;
-  for (const auto& w : first.warnings) std::cerr << "nlcwfs: warning: " << w << "\n";
+  for (const auto& w : first.warnings) std::cerr << "nlcwfs: warning: '" << files[0] << "': " << w << "\n";
   for (const std::string& f : files) {
     const ScreenHeader h = f == files[0] ? first : read_screen_header(f);
     require_same_setup(first, files[0], h, f);
     Measurement m;
     m.intensities = io::read_cube(f, io::Shape::square, long(s.planes.size()));
+    double light = 0;
+    for (const Image& plane : m.intensities) light += plane.sum();
+    if (!(light > 0))  // else the loop ends in a division by a zero energy, far from the file
+      throw std::invalid_argument("'" + f + "': every intensity is zero; allowed: planes that hold light");
     sim.screens.push_back(std::move(m));
     sim.seeds.push_back(h.seed);
   }

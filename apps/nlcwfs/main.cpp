@@ -8,6 +8,7 @@
 
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/config_args.hpp"
+#include "apps/nlcwfs/flag_origin.hpp"
 #include "apps/nlcwfs/interrupt.hpp"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,13 @@ int main(int argc, char** argv) {
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
     args = nlcwfs::app::expand_config(app, args);
+    // CLI11 reads "--flag=" as "--flag" and takes the next argument as its value: refuse it here.
+    for (const std::string& a : args)
+      if (a.size() > 3 && a.rfind("--", 0) == 0 && a.back() == '=' && a.find('=') == a.size() - 1) {
+        const std::string flag = a.substr(0, a.size() - 1);
+        throw std::invalid_argument(nlcwfs::app::flag_label(flag) + " is empty; allowed: a value (" + flag +
+                                    " VALUE or " + flag + "=VALUE)");
+      }
     // CLI11 reports an unknown first word only as "A subcommand is required": name it.
     if (!args.empty() && args[0].rfind("-", 0) != 0) {
       std::string names;
