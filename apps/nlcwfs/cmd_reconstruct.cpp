@@ -5,11 +5,14 @@
 // double reference (model/) or the fixed-point C model (hls/, engine.hpp);
 // both write the same files and JSON keys.
 #include <iostream>
+#include <memory>
 
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/engine.hpp"
 #include "apps/nlcwfs/job.hpp"
 #include "apps/nlcwfs/memory_limit.hpp"
+#include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/screen_stream.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
 
 namespace nlcwfs::app {
@@ -35,16 +38,61 @@ void run_reconstruct(const ReconstructOptions& o, bool save_simulation) {
   const GsConfig gs = o.sensor.gs();
   // Reject an unsupported size or widths before any simulation work.
   if (fixed && o.in.empty()) check_fixed_supported(o.sensor.setup().grid.n, o.widths.widths);
-  if (o.in.empty()) check_run_memory(o.sensor.setup(), o.sensor.oversample, true);
+  const ScreenStream st = o.in.empty() ? simulated_stream(o.sensor) : folder_stream(o.in);
+  if (fixed) check_fixed_supported(st.setup.grid.n, o.widths.widths);
+  check_run_memory(st.setup, o.in.empty() ? o.sensor.oversample : 0, true);
+  const Field start = o.initial.empty() ? Field() : initial_field(st.setup, o.initial);
   OutputFolder folder(o.out.out);
-  const Simulation sim = o.in.empty() ? simulate_screens(o.sensor) : read_simulation(o.in);
-  if (fixed) check_fixed_supported(sim.setup.grid.n, o.widths.widths);
-  if (save_simulation) write_simulation(folder, sim, o.sensor.oversample);
-  const Field start = o.initial.empty() ? Field() : initial_field(sim.setup, o.initial);
-  const Reconstruction rec = fixed ? reconstruct_screens_fixed(sim, gs, o.widths.widths)
-                                   : reconstruct_screens(sim, gs, o.initial.empty() ? nullptr : &start);
+
+  // Screen by screen: simulated or read, written, reconstructed, written
+  // (screen_stream.hpp); only screen 0's images are kept, for the pictures.
+  std::unique_ptr<SimulationWriter> sim_writer;
+  if (save_simulation) sim_writer = std::make_unique<SimulationWriter>(folder, st.setup, st.count, o.sensor.oversample);
+  ReconstructionWriter rec_writer(folder, st.setup, st.count, st.has_truth);
+  Simulation sim;
+  sim.setup = st.setup;
+  sim.has_truth = st.has_truth;
+  Reconstruction rec;
+  std::unique_ptr<GsReconstructor> gs_double;
+  if (!fixed) gs_double = std::make_unique<GsReconstructor>(st.setup, gs);
+  Progress progress("screen", st.count);
+  for (int s = 0; s < st.count; ++s) {
+    std::uint64_t seed = 0;
+    Measurement m = st.screen(s, &seed);
+    if (sim_writer) sim_writer->add(s, m, seed);
+    if (fixed) {
+      Simulation one;
+      one.setup = st.setup;
+      one.has_truth = st.has_truth;
+      one.screens.push_back(m);
+      Reconstruction r = reconstruct_screens_fixed(one, gs, o.widths.widths, "");
+      rec.engine = r.engine;
+      rec.data_bits = r.data_bits;
+      rec.coef_bits = r.coef_bits;
+      rec.cordic_iters = r.cordic_iters;
+      rec.results.push_back(std::move(r.results[0]));
+      rec.fixed.push_back(r.fixed[0]);
+      if (st.has_truth) rec.scores.push_back(std::move(r.scores[0]));
+    } else {
+      rec.results.push_back(gs_double->run(m.intensities, o.initial.empty() ? nullptr : &start,
+                                           st.has_truth ? &m.true_phase : nullptr));
+      if (st.has_truth) rec.scores.push_back(score_reconstruction(st.setup, rec.results.back(), m));
+    }
+    rec_writer.add(rec.results.back(), st.has_truth ? &rec.scores.back() : nullptr);
+    sim.seeds.push_back(seed);
+    if (s == 0) {
+      sim.screens.push_back(std::move(m));
+    } else {  // written: keep the numbers only
+      rec.results.back().field = Field();
+      rec.results.back().phase = Image();
+      if (st.has_truth) rec.scores.back().unwrapped_phase = rec.scores.back().residual_phase = Image();
+    }
+    progress.step();
+  }
+  if (sim_writer) sim_writer->commit();
+  rec_writer.commit();
   nlohmann::json metrics = metrics_json(sim, rec);
-  write_reconstruction(folder, sim, rec, metrics);
+  write_results(folder, sim, rec, metrics);
   folder.commit();
   if (o.out.json) {
     std::cout << metrics.dump(2) << "\n";

@@ -4,6 +4,9 @@
 
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/job.hpp"
+#include "apps/nlcwfs/memory_limit.hpp"
+#include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/screen_stream.hpp"
 
 namespace nlcwfs::app {
 namespace {
@@ -14,19 +17,31 @@ struct SimulateOptions {
 };
 
 void run_simulate(const SimulateOptions& o) {
+  const ScreenStream st = simulated_stream(o.sensor);
+  check_run_memory(st.setup, o.sensor.oversample, false);
   OutputFolder folder(o.out.out);
-  const Simulation sim = simulate_screens(o.sensor);
-  write_simulation(folder, sim, o.sensor.oversample);
+  // Each screen is written as soon as it is simulated (screen_stream.hpp).
+  SimulationWriter writer(folder, st.setup, st.count, o.sensor.oversample);
+  Progress progress("simulating screen", st.count);
+  for (int s = 0; s < st.count; ++s) {
+    std::uint64_t seed = 0;
+    const Measurement m = st.screen(s, &seed);
+    writer.add(s, m, seed);
+    progress.step();
+  }
+  writer.commit();
   folder.commit();
+  Simulation sim;  // what the summary needs
+  sim.setup = st.setup;
   if (o.out.json) {
     nlohmann::json j{{"out", folder.target()},
-                     {"screens", sim.screens.size()},
+                     {"screens", st.count},
                      {"n", sim.setup.grid.n},
                      {"dx_m", sim.setup.grid.dx},
                      {"planes_m", sim.setup.planes}};
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "wrote " << sim.screens.size() << " screen(s) of " << sim.setup.planes.size() << " planes, "
+    std::cout << "wrote " << st.count << " screen(s) of " << sim.setup.planes.size() << " planes, "
               << sim.setup.grid.n << " x " << sim.setup.grid.n << " px, into " << folder.target() << "\n";
   }
 }

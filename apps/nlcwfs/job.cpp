@@ -10,7 +10,8 @@
 #include "apps/nlcwfs/pictures.hpp"
 #include "apps/nlcwfs/memory_limit.hpp"
 #include "apps/nlcwfs/progress.hpp"
-#include "apps/nlcwfs/screen_header.hpp"
+#include "apps/nlcwfs/flag_origin.hpp"
+#include "apps/nlcwfs/screen_stream.hpp"
 #include "model/phase_screen.hpp"
 #include "model/propagator.hpp"
 #include "model/pupil.hpp"
@@ -26,25 +27,19 @@ std::string screen_file(const std::string& stem, int s) {
 }
 
 Simulation simulate_screens(const SensorOptions& o) {
+  const ScreenStream st = simulated_stream(o);
+  check_run_memory(st.setup, o.oversample, false);
+  // Held whole (study, compare, cosim): their screens are few.
+  check_memory(double(st.count) * (8.0 * double(st.setup.planes.size()) + 8.0) * st.setup.grid.n *
+                   double(st.setup.grid.n),
+               flag_label("--screens") + " = " + std::to_string(st.count) + " screens held together");
   Simulation sim;
-  sim.setup = o.setup();
-  check_run_memory(sim.setup, o.oversample, false);
-  const FftBackend fft = parse_fft_backend(o.fft);
-  const ScreenParams sp = o.screen_params();
-  // Warnings depend on |z| only: say each once.
-  std::vector<std::string> said = o.planes.empty() ? o.design().warnings : std::vector<std::string>{};
-  for (const auto& w : said) std::cerr << "nlcwfs: warning: " << w << "\n";
-  for (double z : sim.setup.planes)
-    for (const auto& w : propagation_warnings(sim.setup.grid, z, sim.setup.diameter, sp.r0))
-      if (std::find(said.begin(), said.end(), w) == said.end()) {
-        std::cerr << "nlcwfs: warning: " << w << "\n";
-        said.push_back(w);
-      }
-  Progress progress("simulating screen", o.screens);
-  for (int s = 0; s < o.screens; ++s) {
-    const Image phase = make_phase_screen(sp, o.screen_seed(s));
-    sim.screens.push_back(simulate_measurement(sim.setup, o.oversample, phase, fft, o.noise(s)));
-    sim.seeds.push_back(o.screen_seed(s));
+  sim.setup = st.setup;
+  Progress progress("simulating screen", st.count);
+  for (int s = 0; s < st.count; ++s) {
+    std::uint64_t seed = 0;
+    sim.screens.push_back(st.screen(s, &seed));
+    sim.seeds.push_back(seed);
     progress.step();
   }
   return sim;
@@ -63,67 +58,24 @@ std::vector<io::Card> setup_cards(const SensorSetup& s) {
 }
 
 void write_simulation(const OutputFolder& out, const Simulation& sim, int oversample) {
-  std::vector<Image> truth;
-  for (std::size_t s = 0; s < sim.screens.size(); ++s) {
-    auto cards = setup_cards(sim.setup);
-    cards.push_back({"BUNIT", std::string("photons"), "per detector pixel"});
-    cards.push_back({"OVERSAMP", long(oversample), "truth oversampling K"});
-    cards.push_back({"SEED", long(sim.seeds[s]), "phase screen seed"});
-    io::write_cube(out.file(screen_file("intensities", int(s))), sim.screens[s].intensities, cards);
-    truth.push_back(sim.screens[s].true_phase);
-  }
-  auto cards = setup_cards(sim.setup);
-  cards.push_back({"BUNIT", std::string("rad"), "pupil phase at the detector pitch"});
-  io::write_cube(out.file("true_phase.fits"), truth, cards);
+  SimulationWriter w(out, sim.setup, int(sim.screens.size()), oversample);
+  for (std::size_t s = 0; s < sim.screens.size(); ++s) w.add(int(s), sim.screens[s], sim.seeds[s]);
+  w.commit();
 }
 
 Simulation read_simulation(const std::string& folder) {
-  if (!fs::is_directory(folder))
-    throw std::invalid_argument("--in '" + folder + "': not a folder (give the --out folder of nlcwfs simulate)");
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(folder)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("intensities_s", 0) == 0 && e.path().extension() == ".fits") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw std::invalid_argument("--in '" + folder + "': holds no intensities_sNNN.fits");
-
+  const ScreenStream st = folder_stream(folder);
+  check_memory(double(st.count) * 8.0 * double(st.setup.planes.size() + 1) * st.setup.grid.n *
+                       double(st.setup.grid.n) +
+                   reconstruction_bytes(st.setup),
+               "reading --in '" + folder + "' (" + std::to_string(st.count) + " screens held together)");
   Simulation sim;
-  // Every screen's header is checked on its own and against the first's.
-  const ScreenHeader first = read_screen_header(files[0]);
-  // Before any pixel is read: the folder's screens are all held (read_cube).
-  check_memory(double(files.size()) * 8.0 * double(first.setup.planes.size()) * first.setup.grid.n *
-                       double(first.setup.grid.n) +
-                   reconstruction_bytes(first.setup),
-               "reconstructing --in '" + folder + "' (" + std::to_string(files.size()) + " screens)");
-  sim.setup = first.setup;
-  const SensorSetup& s = sim.setup;
-  for (const auto& w : first.warnings) std::cerr << "nlcwfs: warning: '" << files[0] << "': " << w << "\n";
-  for (const std::string& f : files) {
-    const ScreenHeader h = f == files[0] ? first : read_screen_header(f);
-    require_same_setup(first, files[0], h, f);
-    Measurement m;
-    m.intensities = io::read_cube(f, io::Shape::square, long(s.planes.size()));
-    double light = 0;
-    for (const Image& plane : m.intensities) light += plane.sum();
-    if (!(light > 0))  // else the loop ends in a division by a zero energy, far from the file
-      throw std::invalid_argument("'" + f + "': every intensity is zero; allowed: planes that hold light");
-    sim.screens.push_back(std::move(m));
-    sim.seeds.push_back(h.seed);
-  }
-
-  const std::string truth = folder + "/true_phase.fits";
-  sim.has_truth = fs::exists(truth);
-  if (sim.has_truth) {
-    const auto phases = io::read_cube(truth, io::Shape::square, long(files.size()));
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      if (phases[i].rows() != s.grid.n)
-        throw std::invalid_argument("'" + truth + "': planes are " + std::to_string(phases[i].rows()) +
-                                    " px, the intensities' are " + std::to_string(s.grid.n));
-      Measurement& m = sim.screens[i];
-      m.true_phase = phases[i];
-      m.true_field = pupil_field(s, m.true_phase);
-    }
+  sim.setup = st.setup;
+  sim.has_truth = st.has_truth;
+  for (int s = 0; s < st.count; ++s) {
+    std::uint64_t seed = 0;
+    sim.screens.push_back(st.screen(s, &seed));
+    sim.seeds.push_back(seed);
   }
   return sim;
 }
@@ -228,23 +180,14 @@ nlohmann::json metrics_json(const Simulation& sim, const Reconstruction& rec) {
 
 void write_reconstruction(const OutputFolder& out, const Simulation& sim, const Reconstruction& rec,
                           const nlohmann::json& metrics) {
-  std::vector<Image> phases, unwrapped, residual;
-  for (std::size_t s = 0; s < rec.results.size(); ++s) {
-    phases.push_back(rec.results[s].phase);
-    if (sim.has_truth) {
-      unwrapped.push_back(rec.scores[s].unwrapped_phase);
-      residual.push_back(rec.scores[s].residual_phase);
-    }
-  }
-  auto cards = setup_cards(sim.setup);
-  cards.push_back({"BUNIT", std::string("rad"), "wrapped pupil phase, (S, N, N)"});
-  io::write_cube(out.file("reconstructed_phase.fits"), phases, cards);
-  if (sim.has_truth) {
-    cards.back() = {"BUNIT", std::string("rad"), "unwrapped pupil phase, zero mean"};
-    io::write_cube(out.file("unwrapped_phase.fits"), unwrapped, cards);
-    cards.back() = {"BUNIT", std::string("rad"), "unwrapped - true, inner 95% pupil"};
-    io::write_cube(out.file("residual_phase.fits"), residual, cards);
-  }
+  ReconstructionWriter w(out, sim.setup, int(rec.results.size()), sim.has_truth);
+  for (std::size_t s = 0; s < rec.results.size(); ++s) w.add(rec.results[s], sim.has_truth ? &rec.scores[s] : nullptr);
+  w.commit();
+  write_results(out, sim, rec, metrics);
+}
+
+void write_results(const OutputFolder& out, const Simulation& sim, const Reconstruction& rec,
+                   const nlohmann::json& metrics) {
   {
     io::AtomicFile f(out.file("metrics.json"));
     std::ofstream os(f.temp_path());
@@ -259,7 +202,7 @@ void write_reconstruction(const OutputFolder& out, const Simulation& sim, const 
 void print_summary(const Simulation& sim, const nlohmann::json& m) {
   const auto& s = sim.setup;
   std::printf("nlCWFS reconstruction: N = %d, dx = %.4g m, D = %g m, lambda = %g m, %zu planes, %zu screen(s)\n",
-              s.grid.n, s.grid.dx, s.diameter, s.grid.wavelength, s.planes.size(), sim.screens.size());
+              s.grid.n, s.grid.dx, s.diameter, s.grid.wavelength, s.planes.size(), m["screens"].get<std::size_t>());
   const bool fixed = m["engine"] == "fixed";
   if (fixed)
     std::printf("  engine: fixed point (hls/ C model), data %d bits, coefficients %d bits, CORDIC %d iterations\n",
@@ -272,7 +215,7 @@ void print_summary(const Simulation& sim, const nlohmann::json& m) {
     std::printf("  %-26s %12.4f\n", "Strehl (field)", m["strehl"].get<double>());
   }
   std::printf("  %-26s %12.2f\n", "iterations (mean)", m["iterations"].get<double>());
-  std::printf("  %-26s %9d/%zu\n", "converged", m["converged"].get<int>(), sim.screens.size());
+  std::printf("  %-26s %9d/%zu\n", "converged", m["converged"].get<int>(), m["screens"].get<std::size_t>());
   std::printf("  %-26s %12.3f\n", "GS time (s, all screens)", m["time_s"].get<double>());
   if (fixed) {
     std::printf("  %-26s %12ld\n", "saturations (kernel)", m["saturations"].get<long>());

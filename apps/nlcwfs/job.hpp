@@ -69,6 +69,11 @@ nlohmann::json metrics_json(const Simulation& sim, const Reconstruction& rec);
 void write_reconstruction(const OutputFolder& out, const Simulation& sim, const Reconstruction& rec,
                           const nlohmann::json& metrics);
 
+// metrics.json and the PNG pictures (screen 0's images and every screen's
+// convergence), for a run whose FITS were written as it went (screen_stream.hpp).
+void write_results(const OutputFolder& out, const Simulation& sim, const Reconstruction& rec,
+                   const nlohmann::json& metrics);
+
 // A short table on stdout.
 void print_summary(const Simulation& sim, const nlohmann::json& metrics);
 

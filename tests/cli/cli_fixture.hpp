@@ -6,6 +6,7 @@
 
 #include <fitsio.h>
 #include <signal.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <string>
@@ -96,6 +97,16 @@ class CliFixture : public ScratchFolderTest {
     while (::waitpid(s.pid, &status, 0) < 0 && errno == EINTR) {
     }
     return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  }
+
+  // Peak resident size of a started run once it ends, KB (its exit status in *rc).
+  static long wait_for_peak_kb(const Started& s, int* rc) {
+    int status = 0;
+    struct rusage use {};
+    while (::wait4(s.pid, &status, 0, &use) < 0 && errno == EINTR) {
+    }
+    *rc = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    return use.ru_maxrss;
   }
 
   // Poll until `done` holds (true) or about `seconds` passed (false).

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,27 @@ TEST_F(StrictInput, MemoryIsBoundedBeforeAllocating) {
   }
   expect_bad({"propagate", "--in", "big.fits", "--z", "1", "--dx", "1e-3", "--out", "g.fits"},
              {"big.fits", "header promises"});
+}
+
+// Item 7: screens stream to disk: the peak memory of simulate and reconstruct
+// does not grow with --screens (held together, 60 screens of 4 planes at
+// N = 256 would add 150 MB).
+TEST_F(StrictInput, MemoryDoesNotGrowWithScreens) {
+  std::map<std::string, long> peak;
+  for (const char* screens : {"2", "60"}) {
+    int rc = -1;
+    const std::string sim = std::string("sim") + screens;
+    peak[std::string("simulate ") + screens] = wait_for_peak_kb(
+        start({"simulate", "--n", "256", "--oversample", "1", "--screens", screens, "--out", sim}, "sim"), &rc);
+    ASSERT_EQ(rc, 0);
+    peak[std::string("reconstruct ") + screens] =
+        wait_for_peak_kb(start({"reconstruct", "--in", sim, "--max-iter", "1", "--out", "rec"}, "rec"), &rc);
+    ASSERT_EQ(rc, 0);
+  }
+  for (const char* cmd : {"simulate ", "reconstruct "}) {
+    const long few = peak[std::string(cmd) + "2"], many = peak[std::string(cmd) + "60"];
+    EXPECT_LT(many, few + 20 * 1024) << cmd << "peak " << few << " KB at 2 screens, " << many << " KB at 60";
+  }
 }
 
 // Item 8: one plane-count limit for simulate and reconstruct.
