@@ -22,7 +22,7 @@ namespace {
 struct PropagateOptions {
   std::string in;
   double z = 0.0, dx = 0.0, wavelength = 532e-9;
-  std::string fft = "kiss";
+  std::string fft = kDefaultFft;
   bool band_limit = false;
   OutputOptions out;
 };

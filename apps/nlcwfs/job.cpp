@@ -102,11 +102,18 @@ Reconstruction reconstruct_screens(const Simulation& sim, const GsConfig& gs, co
   return out;
 }
 
+// A screen whose unwrapped residual is worse than its wrapped one by more
+// than 2 nm + 10%: the unwrapping, not the loop, failed it (docs/usage.md,
+// "JSON output"; the two scores are model/evaluate.hpp's).
+static bool unwrap_failed(const Score& s) {
+  return s.rms_wfe_nm - s.rms_wfe_wrapped_nm > 2.0 + 0.1 * s.rms_wfe_wrapped_nm;
+}
+
 nlohmann::json metrics_json(const Simulation& sim, const Reconstruction& rec) {
   nlohmann::json j, per = nlohmann::json::array();
   double wfe = 0, wrapped = 0, strehl = 0, iters = 0, time = 0;
   long negative = 0;
-  int converged = 0;
+  int converged = 0, unwrap_failures = 0;
   const double n = double(rec.results.size());
   for (std::size_t s = 0; s < rec.results.size(); ++s) {
     const GsResult& r = rec.results[s];
@@ -138,6 +145,7 @@ nlohmann::json metrics_json(const Simulation& sim, const Reconstruction& rec) {
       wfe += sc.rms_wfe_nm / n;
       wrapped += sc.rms_wfe_wrapped_nm / n;
       strehl += sc.strehl / n;
+      unwrap_failures += unwrap_failed(sc) ? 1 : 0;
     }
     iters += r.iterations / n;
     time += r.seconds;
@@ -154,6 +162,8 @@ nlohmann::json metrics_json(const Simulation& sim, const Reconstruction& rec) {
   }
   j["iterations"] = iters;
   j["converged"] = converged;
+  j["not_converged"] = int(rec.results.size()) - converged;
+  if (sim.has_truth) j["unwrap_failures"] = unwrap_failures;
   j["time_s"] = time;
   j["negative_pixels"] = negative;
   if (!rec.fixed.empty()) {

@@ -34,6 +34,14 @@ constexpr double kMinPhotons = 1e-30, kMaxPhotons = 1e30;
 // The Poisson generator's largest mean (model/random.hpp).
 constexpr double kMaxPoissonPhotons = 4503599627370496.0;  // 2^52
 
+// The FFT backend by default: FFTW when this build has it (faster; its plans
+// are kept as wisdom so runs repeat bit for bit, model/fft.hpp), else KISS.
+#ifdef NLCWFS_HAVE_FFTW
+constexpr const char* kDefaultFft = "fftw";
+#else
+constexpr const char* kDefaultFft = "kiss";
+#endif
+
 struct SensorOptions {
   double diameter = 0.5;
   double wavelength = 532e-9;
@@ -50,7 +58,7 @@ struct SensorOptions {
   double read_noise = 0.0;
   double tol = 1e-9;
   int max_iter = 20;
-  std::string fft = "kiss";
+  std::string fft = kDefaultFft;
   double L0 = 0.0;              // 0: Kolmogorov
   double l0 = 0.0;
 
