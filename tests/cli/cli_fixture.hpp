@@ -35,6 +35,8 @@ class CliFixture : public ScratchFolderTest {
   void SetUp() override {
     ScratchFolderTest::SetUp();
     if (HasFatalFailure()) return;
+    // FFTW plans by estimate, so no run (started ones included) touches the user's wisdom cache.
+    ::setenv("NLCWFS_FFTW_WISDOM", "none", 1);
     work_ = dir_ / "work";
     std::filesystem::create_directory(work_);
   }
