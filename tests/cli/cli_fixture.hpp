@@ -6,6 +6,7 @@
 
 #include <fitsio.h>
 #include <signal.h>
+#include <unistd.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -109,6 +110,36 @@ class CliFixture : public ScratchFolderTest {
     }
     *rc = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
     return use.ru_maxrss;
+  }
+
+  // Run with the address space limited to `bytes` (RLIMIT_AS in the child
+  // only), so that an allocation fails as on a machine with less memory.
+  Result run_with_address_limit(const std::vector<std::string>& args, rlim_t bytes) {
+    std::vector<std::string> argv_s{NLCWFS_EXE};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const struct rlimit lim {bytes, bytes};
+      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (o < 0 || e < 0 || ::dup2(o, 1) < 0 || ::dup2(e, 2) < 0 || ::chdir(work_.c_str()) != 0 ||
+          ::setrlimit(RLIMIT_AS, &lim) != 0)
+        ::_exit(99);
+      ::execv(NLCWFS_EXE, argv.data());
+      ::_exit(98);
+    }
+    Result r;
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
   }
 
   // Poll until `done` holds (true) or about `seconds` passed (false).

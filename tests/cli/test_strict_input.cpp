@@ -154,6 +154,21 @@ TEST_F(StrictInput, MemoryDoesNotGrowWithScreens) {
   }
 }
 
+// Item 7: memory that runs out anyway (the estimate passed, the system had
+// less) exits 1 saying so, not "std::bad_alloc", and leaves nothing.
+TEST_F(StrictInput, OutOfMemoryExitsOneSayingSo) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"screen", "--n", "8192", "--max-memory", "1T", "--out", "s.fits"},
+        std::vector<std::string>{"simulate", "--n", "2048", "--oversample", "4", "--max-memory", "1T", "--out", "o"}}) {
+    SCOPED_TRACE(join_args(args));
+    const Result r = run_with_address_limit(args, rlim_t(400) << 20);
+    EXPECT_EQ(r.rc, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "out of memory")) << r.err;
+    EXPECT_FALSE(contains(r.err, "std::bad_alloc")) << r.err;
+    EXPECT_TRUE(tree().empty()) << "left behind: " << *tree().begin();
+  }
+}
+
 // Item 8: one plane-count limit for simulate and reconstruct.
 TEST_F(StrictInput, OnePlaneCountLimit) {
   std::string planes65, planes64;
@@ -169,6 +184,10 @@ TEST_F(StrictInput, MessagesNameTheInput) {
   fs::create_directory(path("dir"));
   expect_bad({"screen", "--n", "64", "--out", "dir"}, {"--out 'dir' is a folder"});
   expect_bad({"study", "sampling", "--sampling=", "--out", "o"}, {"--sampling is empty"});
+  // An output that cannot be written is a failure while running, the same for files and folders.
+  std::ofstream(path("plain")) << "x";
+  expect_bad({"screen", "--n", "64", "--out", "plain/s.fits"}, {"--out 'plain/s.fits'", "Not a directory"}, 1);
+  expect_bad({"simulate", "--oversample", "1", "--out", "plain/o"}, {"--out 'plain/o'", "Not a directory"}, 1);
   expect_bad({"propagate", "--in", "dir", "--z", "1", "--dx", "1e-3", "--out", "g.fits"}, {"'dir'", "folder"});
   // A zero field: refused naming the file, not "energy ratio -nan".
   write_field_fits(path("zero.fits"), 0.0);
