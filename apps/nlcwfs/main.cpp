@@ -3,12 +3,16 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/config_args.hpp"
+#include "apps/nlcwfs/flag_origin.hpp"
+#include "apps/nlcwfs/interrupt.hpp"
 
 int main(int argc, char** argv) {
+  nlcwfs::app::install_interrupt_handling();  // before any other thread exists
   CLI::App app{"nlcwfs: nonlinear curvature wavefront sensor reconstructor"};
   app.require_subcommand(1);
   // The last value given wins: config-file flags come first, the command line after.
@@ -25,6 +29,13 @@ int main(int argc, char** argv) {
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
     args = nlcwfs::app::expand_config(app, args);
+    // CLI11 reads "--flag=" as "--flag" and takes the next argument as its value: refuse it here.
+    for (const std::string& a : args)
+      if (a.size() > 3 && a.rfind("--", 0) == 0 && a.back() == '=' && a.find('=') == a.size() - 1) {
+        const std::string flag = a.substr(0, a.size() - 1);
+        throw std::invalid_argument(nlcwfs::app::flag_label(flag) + " is empty; allowed: a value (" + flag +
+                                    " VALUE or " + flag + "=VALUE)");
+      }
     // CLI11 reports an unknown first word only as "A subcommand is required": name it.
     if (!args.empty() && args[0].rfind("-", 0) != 0) {
       std::string names;
@@ -43,6 +54,11 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "nlcwfs: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // The estimate (memory_limit.hpp) let the run start, and the system then had less.
+    std::cerr << "nlcwfs: failed: out of memory while running; allowed: a smaller grid, fewer planes, or a lower "
+                 "--max-memory so the run is refused before it starts\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "nlcwfs: failed: " << e.what() << "\n";
     return 1;
