@@ -9,6 +9,7 @@
 
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/engine.hpp"
+#include "apps/nlcwfs/flag_origin.hpp"
 #include "apps/nlcwfs/job.hpp"
 #include "apps/nlcwfs/memory_limit.hpp"
 #include "apps/nlcwfs/progress.hpp"
@@ -102,6 +103,21 @@ void run_reconstruct(const ReconstructOptions& o, bool save_simulation) {
   }
 }
 
+// With --in the setup and the screens come from the folder's headers, so a
+// flag that would set them is refused by name rather than ignored.
+void check_no_setup_flags(const CLI::App& c) {
+  static const char* const kSetupFlags[] = {"--diameter", "--wavelength", "--dr0",     "--px-per-r0",
+                                            "--n",        "--planes",     "--detector", "--oversample",
+                                            "--screens",  "--seed",       "--photons",  "--poisson",
+                                            "--read-noise", "--L0",       "--l0"};
+  for (const char* f : kSetupFlags)
+    if (c.count(f) > 0)
+      throw std::invalid_argument(flag_label(f) +
+                                  ": with --in the setup and the screens come from the folder's headers; "
+                                  "allowed with --in: --tol, --max-iter, --fft, --engine, the width flags, "
+                                  "--initial, --out, --json, --max-memory");
+}
+
 void add_reconstruct_flags(CLI::App* c, ReconstructOptions& o) {
   add_sensor_flags(c, o.sensor);
   add_output_flags(c, o.out, "Output folder");
@@ -118,7 +134,10 @@ void register_reconstruct(CLI::App& app) {
   add_reconstruct_flags(c, *o);
   add_text(c, "--in", o->in, "Folder written by nlcwfs simulate (default: simulate from the sensor flags)");
   o->out.out = "reconstruction";
-  c->callback([o] { run_reconstruct(*o, false); });
+  c->callback([o, c] {
+    if (!o->in.empty()) check_no_setup_flags(*c);
+    run_reconstruct(*o, false);
+  });
 }
 
 void register_run(CLI::App& app) {

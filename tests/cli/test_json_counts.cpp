@@ -34,8 +34,16 @@ TEST_F(JsonCounts, NotConvergedAndUnwrapFailuresAreCounted) {
   EXPECT_EQ(m["not_converged"].get<int>(), 4 - converged);
   EXPECT_EQ(m["not_converged"].get<int>(), 4) << "one loop does not converge";
   EXPECT_EQ(m["unwrap_failures"].get<int>(), failed);
+  EXPECT_GT(failed, 0) << "the strong-turbulence run should hold a failed unwrap";
   std::printf("not_converged %d, unwrap_failures %d of 4\n", m["not_converged"].get<int>(),
               m["unwrap_failures"].get<int>());
+  // The counts are of failing screens, not of screens: at D/r0 = 4 screen 0
+  // (seed 1) converges in 11 loops and screen 1 (seed 2) stagnates above
+  // 6 nm; both unwrap.
+  const json g = json::parse(ok({"reconstruct", "--oversample", "1", "--screens", "2", "--dr0", "4", "--out", "good",
+                                 "--json"}).out);
+  EXPECT_EQ(g["not_converged"].get<int>(), 1) << g.dump();
+  EXPECT_EQ(g["unwrap_failures"].get<int>(), 0) << g.dump();
 }
 
 TEST_F(JsonCounts, FftDefaultsToFftwWhenBuilt) {

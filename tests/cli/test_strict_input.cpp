@@ -71,6 +71,21 @@ TEST_F(StrictInput, HeaderPlanesAreCheckedAsPlanesFlags) {
   EXPECT_TRUE(contains(r.err, "aliasing")) << r.err;
 }
 
+// With --in the setup is the folder's: a flag that would set it is refused
+// by name, not ignored (from the command line and from a config alike).
+TEST_F(StrictInput, SetupFlagsWithInAreRefused) {
+  simulate_two();
+  expect_bad({"reconstruct", "--in", "sim", "--planes=-1e3,1e3", "--out", "rec"}, {"--planes", "folder's headers"});
+  expect_bad({"reconstruct", "--in", "sim", "--dr0", "4", "--out", "rec"}, {"--dr0", "allowed with --in"});
+  expect_bad({"reconstruct", "--in", "sim", "--screens", "1", "--out", "rec"}, {"--screens"});
+  {
+    std::ofstream cfg(path("setup.json"));
+    cfg << R"({"seed": 7})";
+  }
+  expect_bad({"reconstruct", "--config", "setup.json", "--in", "sim", "--out", "rec"}, {"seed", "setup.json"});
+  ok({"reconstruct", "--in", "sim", "--max-iter", "1", "--tol", "1e-9", "--out", "rec"});
+}
+
 // Item 3: garbage derived values are refused, named by the flag they came from.
 TEST_F(StrictInput, DerivedValuesAreNamedByTheirFlag) {
   expect_bad({"run", "--oversample", "1", "--max-iter", "2", "--photons", "1e155", "--out", "r"},
