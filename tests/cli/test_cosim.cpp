@@ -79,7 +79,7 @@ TEST_F(Cosim, RefusesAnNWithoutRtlAndBadStalls) {
   EXPECT_TRUE(contains(a.err, "n = 64") && contains(a.err, "32, 128")) << a.err;
   const Result b = nlcwfs({"cosim", "--stall-out", "1.5"});
   EXPECT_EQ(b.rc, 2);
-  EXPECT_TRUE(contains(b.err, "--stall-out = 1.5") && contains(b.err, "0..0.95")) << b.err;
+  EXPECT_TRUE(contains(b.err, "--stall-out = 1.5") && contains(b.err, "from 0 to 0.95")) << b.err;
 }
 
 #else
