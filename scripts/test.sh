@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Install what is missing, build everything, run every test (all CTest
-# labels), then the sanitizer job (scripts/sanitize.sh) and, when the vendor's
-# ap_fixed.h folder is given in NLCWFS_AP_TYPES_DIR, the vendor label (built
-# with the main build) and the whole-program comparison
-# (scripts/vendor_compare.sh). Prints how long each step took.
+# labels; with the vendor's ap_fixed.h folder in NLCWFS_AP_TYPES_DIR that
+# includes the vendor label), then the sanitizer job (scripts/sanitize.sh).
+# Prints how long each step took.
 #   NLCWFS_AP_TYPES_DIR=<folder with ap_fixed.h>   optional (.ci/run sets it)
 #   NLCWFS_SKIP_SANITIZE=1                          skip the sanitizer job
+#   NLCWFS_VENDOR_COMPARE=1                         also the whole-program vendor
+#       comparison (scripts/vendor_compare.sh: a second build of nlcwfs, about
+#       5 minutes here; left out of CI to keep it within its budget, the vendor
+#       label already compares the kernel on 32 screens)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${NLCWFS_BUILD_DIR:-$root/build}
@@ -34,7 +37,7 @@ if [ "${NLCWFS_SKIP_SANITIZE:-0}" != 1 ]; then
   step "sanitizer job"
 fi
 
-if [ -n "${NLCWFS_AP_TYPES_DIR:-}" ]; then
+if [ -n "${NLCWFS_AP_TYPES_DIR:-}" ] && [ "${NLCWFS_VENDOR_COMPARE:-0}" = 1 ]; then
   "$root/scripts/vendor_compare.sh" "$build" "$NLCWFS_AP_TYPES_DIR"
   step "vendor comparison of the whole program"
 fi
