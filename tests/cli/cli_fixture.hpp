@@ -95,12 +95,7 @@ class CliFixture : public ScratchFolderTest {
   }
 
   // Exit status of a started run (-signal if killed by one).
-  static int wait_for(const Started& s) {
-    int status = 0;
-    while (::waitpid(s.pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-  }
+  static int wait_for(const Started& s) { return wait_exit_status(s.pid); }
 
   // Peak resident size of a started run once it ends, KB (its exit status in *rc).
   static long wait_for_peak_kb(const Started& s, int* rc) {
@@ -132,14 +127,7 @@ class CliFixture : public ScratchFolderTest {
       ::execv(NLCWFS_EXE, argv.data());
       ::_exit(98);
     }
-    Result r;
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    return collect_run(pid, out, err);
   }
 
   // Poll until `done` holds (true) or about `seconds` passed (false).
@@ -158,24 +146,5 @@ class CliFixture : public ScratchFolderTest {
 
   std::filesystem::path work_;
 };
-
-// Overwrite header key `key` of an existing FITS with a real (or an integer).
-inline void set_fits_key(const std::string& path, const std::string& key, double value) {
-  fitsfile* f = nullptr;
-  int status = 0;
-  fits_open_diskfile(&f, path.c_str(), READWRITE, &status);
-  fits_update_key(f, TDOUBLE, key.c_str(), &value, nullptr, &status);
-  fits_close_file(f, &status);
-  ASSERT_EQ(status, 0) << "cfitsio status writing " << path;
-}
-
-inline void set_fits_key(const std::string& path, const std::string& key, long value) {
-  fitsfile* f = nullptr;
-  int status = 0;
-  fits_open_diskfile(&f, path.c_str(), READWRITE, &status);
-  fits_update_key(f, TLONG, key.c_str(), &value, nullptr, &status);
-  fits_close_file(f, &status);
-  ASSERT_EQ(status, 0) << "cfitsio status writing " << path;
-}
 
 }  // namespace nlcwfs::cli_test

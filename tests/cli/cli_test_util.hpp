@@ -9,6 +9,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <fitsio.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
 #include <stdlib.h>
@@ -24,6 +25,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -52,6 +54,35 @@ struct Result {
   int rc = -1;  // exit status, or -signal if the process was killed
   std::string out, err;
 };
+
+// Wait for child `pid`: its exit status, or -signal if a signal killed it.
+inline int wait_exit_status(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+// Wait for child `pid` and read back the files its stdout and stderr went to.
+inline Result collect_run(pid_t pid, const std::filesystem::path& out, const std::filesystem::path& err) {
+  Result r;
+  r.rc = wait_exit_status(pid);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+// Overwrite header key `key` of an existing FITS with a real or an integer.
+template <class T>
+void set_fits_key(const std::string& path, const std::string& key, T value) {
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, long>, "a FITS key is set as double or long");
+  fitsfile* f = nullptr;
+  int status = 0;
+  fits_open_diskfile(&f, path.c_str(), READWRITE, &status);
+  fits_update_key(f, std::is_same_v<T, double> ? TDOUBLE : TLONG, key.c_str(), &value, nullptr, &status);
+  fits_close_file(f, &status);
+  ASSERT_EQ(status, 0) << "cfitsio status writing " << path;
+}
 
 // Run NLCWFS_EXE with `args` in folder `cwd`, stdout to `out`, stderr to
 // `err` (both read back into the result). The environment is this process's
@@ -87,13 +118,7 @@ inline Result run_nlcwfs(const std::vector<std::string>& args, const std::filesy
     ADD_FAILURE() << "cannot start " << NLCWFS_EXE << ": " << std::strerror(e);
     return r;
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return collect_run(pid, out, err);
 }
 
 // A fresh folder <tmp>/<prefix>_XXXXXX per test (dir_), removed afterwards

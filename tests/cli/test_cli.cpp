@@ -131,15 +131,6 @@ void poison_fits(const std::string& path, long plane, long index) {
   ASSERT_EQ(status, 0) << "cfitsio status writing " << path;
 }
 
-void set_key(const std::string& path, const std::string& key, long value) {
-  fitsfile* f = nullptr;
-  int status = 0;
-  fits_open_diskfile(&f, path.c_str(), READWRITE, &status);
-  fits_update_key(f, TLONG, key.c_str(), &value, nullptr, &status);
-  fits_close_file(f, &status);
-  ASSERT_EQ(status, 0) << "cfitsio status writing " << path;
-}
-
 bool is_png(const std::string& bytes) { return bytes.size() > 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0; }
 
 // ---------------------------------------------------------------- usage
@@ -253,7 +244,7 @@ TEST_F(Cli, ReconstructRefusesBadSimulationFolders) {
 
   // The header says three planes, the cube holds four.
   fs::copy(path("sim"), path("three"));
-  set_key(path("three/intensities_s000.fits"), "NPLANES", 3);
+  set_fits_key(path("three/intensities_s000.fits"), "NPLANES", 3L);
   expect_bad({"reconstruct", "--in", "three", "--out", "rec", "--max-iter", "2"}, "'NPLANES' = 3");
 
   // A truth cube of the wrong shape (2-D instead of (S, N, N)).
