@@ -7,15 +7,20 @@
 
 namespace nlcwfs {
 
+Image unwrap_reconstruction(const SensorSetup& setup, const Image& wrapped_phase, Unwrapper unwrapper,
+                            int max_cut_length) {
+  const Mask pupil = circular_mask(setup.grid, setup.diameter);
+  return unwrapper == Unwrapper::branch_cuts ? unwrap_cuts(wrapped_phase, pupil, 1e-3, nullptr, max_cut_length)
+                                             : unwrap_weighted(wrapped_phase, pupil);
+}
+
 Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth,
                            Unwrapper unwrapper, int max_cut_length) {
   const Mask pupil = circular_mask(setup.grid, setup.diameter);
   const Mask inner = inner_pupil(setup.grid, setup.diameter);
   const double lambda = setup.grid.wavelength;
   Score s;
-  s.unwrapped_phase = unwrapper == Unwrapper::branch_cuts
-                          ? unwrap_cuts(result.phase, pupil, 1e-3, nullptr, max_cut_length)
-                          : unwrap_weighted(result.phase, pupil);
+  s.unwrapped_phase = unwrap_reconstruction(setup, result.phase, unwrapper, max_cut_length);
   s.rms_wfe_nm = rad_to_nm(rms_piston_removed(s.unwrapped_phase, truth.true_phase, inner), lambda);
   s.rms_wfe_wrapped_nm = rad_to_nm(rms_wrapped_piston_removed(result.phase, truth.true_phase, inner), lambda);
   s.strehl = field_strehl(truth.true_field, result.field, pupil);

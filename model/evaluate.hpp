@@ -28,7 +28,12 @@ struct Score {
 // The unwrapper behind the paper's metric (model/unwrap, model/unwrap_cuts).
 enum class Unwrapper { least_squares, branch_cuts };
 
+// The unwrapped phase of a reconstruction as score_reconstruction makes it
+// (zero mean over the pupil, 0 outside), for a caller without the truth.
 // max_cut_length applies to branch_cuts only (model/unwrap_cuts.hpp).
+Image unwrap_reconstruction(const SensorSetup& setup, const Image& wrapped_phase,
+                            Unwrapper unwrapper = Unwrapper::branch_cuts, int max_cut_length = kDefaultMaxCutLength);
+
 Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth,
                            Unwrapper unwrapper = Unwrapper::branch_cuts,
                            int max_cut_length = kDefaultMaxCutLength);

@@ -93,10 +93,14 @@ Measurement simulate_measurement(const SensorSetup& setup, int k, const Image& f
   }
   if (noise.poisson || noise.read_noise > 0.0) add_detector_noise(m.intensities, window, noise);
 
-  const Mask pupil = circular_mask(setup.grid, setup.diameter);
-  m.true_phase = pupil.select(bin_mean(fine_phase, k), 0.0);
-  m.true_field = pupil_field(setup, m.true_phase);
+  set_truth(m, setup, k, fine_phase);
   return m;
+}
+
+void set_truth(Measurement& m, const SensorSetup& setup, int oversample, const Image& fine_phase) {
+  const Mask pupil = circular_mask(setup.grid, setup.diameter);
+  m.true_phase = pupil.select(bin_mean(fine_phase, oversample), 0.0);
+  m.true_field = pupil_field(setup, m.true_phase);
 }
 
 }  // namespace nlcwfs

@@ -29,6 +29,10 @@ struct Measurement {
 Measurement simulate_measurement(const SensorSetup& setup, int oversample, const Image& fine_phase,
                                  FftBackend fft = FftBackend::kiss, const NoiseModel& noise = {});
 
+// The truth of a measurement of fine_phase: its K x K block mean on the
+// pupil (true_phase) and the pupil field with that phase (true_field).
+void set_truth(Measurement& m, const SensorSetup& setup, int oversample, const Image& fine_phase);
+
 // A measurement of one Kolmogorov screen (Fried parameter r0, no outer or
 // inner scale: ScreenParams defaults otherwise) made by
 // make_phase_screen(., seed) on fine_grid(setup, oversample), kiss FFT, no noise.

@@ -29,13 +29,8 @@ struct ReconstructOptions {
 };
 
 void run_reconstruct(const ReconstructOptions& o, bool save_simulation) {
-  check_engine(o.engine);
+  check_engine_options(o.engine, o.widths, o.initial.empty() ? "" : "--initial '" + o.initial + "'");
   const bool fixed = o.engine == "fixed";
-  if (!fixed && o.widths.given())
-    throw std::invalid_argument(o.widths.given_name() + " sets a fixed-point width: it needs --engine fixed");
-  if (fixed && !o.initial.empty())
-    throw std::invalid_argument("--initial '" + o.initial +
-                                "': the fixed engine always starts from a flat phase; allowed with --engine double");
   const GsConfig gs = o.sensor.gs();
   // Reject an unsupported size or widths before any simulation work.
   if (fixed && o.in.empty()) check_fixed_supported(o.sensor.setup().grid.n, o.widths.widths);

@@ -33,6 +33,16 @@ void check_engine(const std::string& engine) {
     throw std::invalid_argument("engine '" + engine + "': allowed: double, fixed");
 }
 
+void check_engine_options(const std::string& engine, const WidthFlags& w, const std::string& initial_label) {
+  check_engine(engine);
+  const bool fixed = engine == "fixed";
+  if (!fixed && w.given())
+    throw std::invalid_argument(w.given_name() + " sets a fixed-point width: it needs --engine fixed");
+  if (fixed && !initial_label.empty())
+    throw std::invalid_argument(initial_label +
+                                ": the fixed engine always starts from a flat phase; allowed with --engine double");
+}
+
 void check_fixed_supported(int n, const hls::FixedWidths& w) {
   if (hls::supported(n, w)) return;
   std::string sizes;

@@ -30,6 +30,12 @@ void add_width_flags(CLI::App* cmd, WidthFlags& w);
 // "double" or "fixed"; throws std::invalid_argument naming the value otherwise.
 void check_engine(const std::string& engine);
 
+// The engine and what goes with it: the width flags need the fixed engine,
+// and the fixed engine always starts flat, so an initial phase needs the
+// double one. initial_label names the initial phase given ("--initial
+// 'p.fits'"); empty: none.
+void check_engine_options(const std::string& engine, const WidthFlags& w, const std::string& initial_label);
+
 // Throws std::invalid_argument when no fixed-point kernel is built for grid
 // size n and these widths, naming what is allowed (the sizes built for the
 // widths, the widths built at n).

@@ -90,14 +90,15 @@ Field initial_field(const SensorSetup& setup, const std::string& phase_fits) {
   return pupil_field(setup, phase);
 }
 
-Reconstruction reconstruct_screens(const Simulation& sim, const GsConfig& gs, const Field* initial) {
+Reconstruction reconstruct_screens(const Simulation& sim, const GsConfig& gs, const Field* initial,
+                                   const std::string& progress_label) {
   GsReconstructor rec(sim.setup, gs);
   Reconstruction out;
-  Progress progress("reconstructing screen", int(sim.screens.size()));
+  Progress progress(progress_label, progress_label.empty() ? 0 : int(sim.screens.size()));
   for (const Measurement& m : sim.screens) {
     out.results.push_back(rec.run(m.intensities, initial, sim.has_truth ? &m.true_phase : nullptr));
     if (sim.has_truth) out.scores.push_back(score_reconstruction(sim.setup, out.results.back(), m));
-    progress.step();
+    if (!progress_label.empty()) progress.step();
   }
   return out;
 }

@@ -54,7 +54,9 @@ struct Reconstruction {
 };
 
 // initial: optional starting pupil field for every screen (else flat phase).
-Reconstruction reconstruct_screens(const Simulation& sim, const GsConfig& gs, const Field* initial = nullptr);
+// progress_label empty: no progress line.
+Reconstruction reconstruct_screens(const Simulation& sim, const GsConfig& gs, const Field* initial = nullptr,
+                                   const std::string& progress_label = "reconstructing screen");
 
 // The starting field from a phase FITS image (rad, N x N): the pupil
 // amplitude of the setup with that phase, zero outside the pupil.

@@ -17,26 +17,29 @@ namespace fs = std::filesystem;
 
 namespace nlcwfs::app {
 
+Measurement measure_screen(const SensorOptions& o, const SensorSetup& setup, const Image& fine_phase, int s) {
+  return simulate_measurement(setup, o.oversample, fine_phase, parse_fft_backend(o.fft), o.noise(s));
+}
+
+std::vector<std::string> sensor_warnings(const SensorOptions& o, const SensorSetup& setup) {
+  std::vector<std::string> said = o.planes.empty() ? o.design().warnings : std::vector<std::string>{};
+  for (double z : setup.planes)
+    for (const auto& w : propagation_warnings(setup.grid, z, setup.diameter, o.diameter / o.d_r0))
+      if (std::find(said.begin(), said.end(), w) == said.end()) said.push_back(w);
+  return said;
+}
+
 ScreenStream simulated_stream(const SensorOptions& o) {
   ScreenStream st;
   st.setup = o.setup();
   st.count = o.screens;
-  const FftBackend fft = parse_fft_backend(o.fft);
+  parse_fft_backend(o.fft);  // a bad --fft is refused before any screen
   const ScreenParams sp = o.screen_params();
-  // Warnings depend on |z| only: say each once.
-  std::vector<std::string> said = o.planes.empty() ? o.design().warnings : std::vector<std::string>{};
-  for (const auto& w : said) std::cerr << "nlcwfs: warning: " << w << "\n";
-  for (double z : st.setup.planes)
-    for (const auto& w : propagation_warnings(st.setup.grid, z, st.setup.diameter, sp.r0))
-      if (std::find(said.begin(), said.end(), w) == said.end()) {
-        std::cerr << "nlcwfs: warning: " << w << "\n";
-        said.push_back(w);
-      }
+  for (const auto& w : sensor_warnings(o, st.setup)) std::cerr << "nlcwfs: warning: " << w << "\n";
   const SensorSetup setup = st.setup;
-  st.screen = [o, setup, fft, sp](int s, std::uint64_t* seed) {
+  st.screen = [o, setup, sp](int s, std::uint64_t* seed) {
     *seed = o.screen_seed(s);
-    const Image phase = make_phase_screen(sp, *seed);
-    return simulate_measurement(setup, o.oversample, phase, fft, o.noise(s));
+    return measure_screen(o, setup, make_phase_screen(sp, *seed), s);
   };
   return st;
 }

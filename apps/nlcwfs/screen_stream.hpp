@@ -28,6 +28,14 @@ struct ScreenStream {
   std::function<Measurement(int s, std::uint64_t* seed)> screen;
 };
 
+// The measurement of screen s of a run from its fine-grid phase (rad, on
+// fine_grid(setup, o.oversample)): the flags' FFT and screen s's noise.
+Measurement measure_screen(const SensorOptions& o, const SensorSetup& setup, const Image& fine_phase, int s);
+
+// The design's and the propagation's warnings for the flags' setup, each once
+// (they depend on |z| only).
+std::vector<std::string> sensor_warnings(const SensorOptions& o, const SensorSetup& setup);
+
 // Screens simulated from the flags (seeds seed + s); prints the plane warnings.
 ScreenStream simulated_stream(const SensorOptions& o);
 
