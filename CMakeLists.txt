@@ -39,6 +39,7 @@ add_subdirectory(fixedpoint)
 add_subdirectory(hls)
 add_subdirectory(testbench)
 add_subdirectory(apps)
+add_subdirectory(python)  # after apps: it links the command's library
 add_subdirectory(tests)
 if(NLCWFS_BUILD_BENCH)
   find_package(benchmark QUIET)

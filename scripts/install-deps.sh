@@ -10,6 +10,7 @@ packages=(
   libcfitsio-dev libpng-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   verilator yosys zlib1g-dev
   python3-numpy python3-matplotlib python3-scipy python3-astropy
+  pybind11-dev python3-dev python3-pytest
 )
 
 missing=()
