@@ -56,7 +56,8 @@ def main():
     p.add_argument("--engine", choices=["double", "fixed"], default="double")
     p.add_argument("--out", default="closed_loop.png", help="PNG of the residual against frame number")
     a = p.parse_args()
-    residual, open_loop = closed_loop(a.frames, a.gain, engine=a.engine, dr0=4, px_per_r0=4, n=64, oversample=2)
+    # The main job's sensor (D/r0 = 8, 4 px per r0, n = 128), truth at 2x oversampling.
+    residual, open_loop = closed_loop(a.frames, a.gain, engine=a.engine, dr0=8, px_per_r0=4, oversample=2)
     for frame, (r, o) in enumerate(zip(residual, open_loop)):
         print(f"frame {frame:3d}  residual {r:8.2f} nm  open loop {o:8.2f} nm")
 
@@ -64,10 +65,12 @@ def main():
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
 
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.semilogy(open_loop, "o--", label="open loop (turbulence)")
     ax.semilogy(residual, "o-", label=f"closed loop, gain {a.gain}, {a.engine} engine")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("frame number")
     ax.set_ylabel("residual wavefront error (nm RMS, pupil)")
     ax.set_title("nlcwfs closed loop, frozen flow")

@@ -16,7 +16,7 @@ flags="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno
 
 start=$(date +%s)
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None -DNLCWFS_VERILATOR=OFF -DNLCWFS_BUILD_BENCH=OFF \
-  -DNLCWFS_SWEEP_INSTANCES=OFF -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DNLCWFS_SWEEP_INSTANCES=OFF -DNLCWFS_BUILD_PYTHON=OFF -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   > /dev/null
 cmake --build "$build" -j "$(nproc)" --target nlcwfs_tests_sanitized
 built=$(date +%s)
