@@ -2,7 +2,9 @@
 # Install what is missing, build everything, run every test (all CTest
 # labels; with the vendor's ap_fixed.h folder in NLCWFS_AP_TYPES_DIR that
 # includes the vendor label), then the sanitizer job (scripts/sanitize.sh).
-# Prints how long each step took.
+# Prints how long each step took. The python label (tests/python, when the
+# module was built) runs pytest through scripts/pytest.sh, which fails a run
+# that collects no tests (pytest's exit status 5) by name.
 #   NLCWFS_AP_TYPES_DIR=<folder with ap_fixed.h>   optional (.ci/run sets it)
 #   NLCWFS_SKIP_SANITIZE=1                          skip the sanitizer job
 #   NLCWFS_VENDOR_COMPARE=1                         also the whole-program vendor

@@ -1,8 +1,10 @@
 """The closed-loop example (examples/closed_loop.py) for 20 frames: the loop
-must close (the residual falls well below the turbulence), and the GIL is
-released, so reconstructions in threads give the serial results."""
+must close (the residual falls well below the turbulence). And threads: the
+GIL is released while a frame is reconstructed, and reconstructions in
+threads give the serial results."""
 import importlib.util
 import threading
+import time
 
 import numpy as np
 
@@ -47,3 +49,29 @@ def test_reconstructions_in_threads_match_the_serial_ones():
     for t in threads:
         t.join()
     assert all(same_bits(a, b) for a, b in zip(serial, threaded))
+
+
+def test_python_runs_while_a_thread_reconstructs():
+    # With the GIL held for a whole reconstruction, this thread would stall
+    # for all of it; released, it only waits for the scheduler.
+    sensor = nlcwfs.Sensor(**SMALL)
+    frame = sensor.simulate(sensor.screen(0))
+    start = time.perf_counter()
+    sensor.reconstruct(frame, engine="fixed")
+    call = time.perf_counter() - start
+    done = threading.Event()
+
+    def work():
+        sensor.reconstruct(frame, engine="fixed")
+        sensor.reconstruct(frame, engine="fixed")
+        done.set()
+
+    worker = threading.Thread(target=work)
+    last, gap, steps = time.perf_counter(), 0.0, 0
+    worker.start()
+    while not done.is_set():
+        now = time.perf_counter()
+        gap, last, steps = max(gap, now - last), now, steps + 1
+    worker.join()
+    print(f"\none fixed reconstruction {call:.3f} s; meanwhile {steps} steps here, longest stall {gap:.4f} s")
+    assert gap < 0.5 * call
