@@ -52,6 +52,7 @@ install(TARGETS nlcwfs_python LIBRARY DESTINATION ${NLCWFS_PYTHON_INSTALL_DIR})
 # build tree and the built nlcwfs binary, and compares them bit for bit.
 add_test(NAME python.pytest
          COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python NLCWFS_EXE=$<TARGET_FILE:nlcwfs>
+                 PYTHONDONTWRITEBYTECODE=1
                  bash ${PROJECT_SOURCE_DIR}/scripts/pytest.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python)
 set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300)
 add_custom_target(nlcwfs_tests_python DEPENDS nlcwfs_python nlcwfs)

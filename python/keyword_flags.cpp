@@ -1,6 +1,8 @@
 // Keywords to flags (keyword_flags.hpp).
 #include "python/keyword_flags.hpp"
 
+#include <pybind11/numpy.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -22,6 +24,7 @@ std::string keyword_of(const std::string& flag) {
 }
 
 std::string value_text(pyb::handle v) {
+  if (pyb::isinstance<pyb::array>(v)) return value_text(v.attr("tolist")());
   if (pyb::isinstance<pyb::list>(v) || pyb::isinstance<pyb::tuple>(v)) {
     std::string out;
     for (pyb::handle item : v) out += (out.empty() ? "" : ",") + value_text(item);

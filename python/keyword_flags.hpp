@@ -18,7 +18,8 @@ Keywords keywords_of(const pybind11::kwargs& kw);
 
 // Parses the keywords into the flags registered on `app`. On/off flags take
 // True or False; numbers their shortest round-trip text (so the parsed double
-// is the Python float); lists and tuples become comma-separated text. Throws
+// is the Python float); lists, tuples and numpy arrays become comma-separated
+// text. Throws
 // std::invalid_argument for an unknown keyword or a bad value.
 void parse_keywords(CLI::App& app, const Keywords& given);
 

@@ -40,6 +40,16 @@ def test_propagate_has_the_commands_bits(cli, tmp_path):
         (tmp_path / "v.fits").unlink()
 
 
+def test_arrays_come_out_without_a_copy():
+    s = nlcwfs.screen(32, 0.01, 0.05)
+    assert not s.flags.owndata and s.flags.c_contiguous  # the model's array, handed over
+    sensor = nlcwfs.Sensor(**SMALL, planes=np.array([-4e4, 4e4, -5e4, 5e4]))
+    assert sensor.planes == [-4e4, 4e4, -5e4, 5e4]
+    r = sensor.reconstruct(sensor.simulate(sensor.screen(0)))
+    for view in (r.phase, r.unwrapped, r.field):
+        assert view.base is r and not view.flags.writeable
+
+
 def test_simulate_has_the_commands_bits_with_noise(cli, tmp_path):
     kw = dict(SMALL, poisson=True, read_noise=2.0, photons=1e6)
     rc, _, err = cli("simulate", *flags_of(kw), "--screens=2", "--out", str(tmp_path / "sim"))
