@@ -116,6 +116,7 @@ std::unique_ptr<Reconstructed> reconstruct(const Sensor& s, const RealArray& int
   Measurement m;
   m.intensities = planes_from(intensities, "intensities");
   check_planes(s, m.intensities);
+  app::check_light(m.intensities, "intensities");
   one.screens.push_back(std::move(m));
   Field start;
   if (initial) {

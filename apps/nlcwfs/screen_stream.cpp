@@ -29,6 +29,13 @@ std::vector<std::string> sensor_warnings(const SensorOptions& o, const SensorSet
   return said;
 }
 
+void check_light(const std::vector<Image>& intensities, const std::string& source) {
+  double light = 0;
+  for (const Image& plane : intensities) light += plane.sum();
+  // NaN passes: the loop refuses it by plane (model/gs.cpp), the FITS reader before.
+  if (light <= 0.0) throw std::invalid_argument(source + ": every intensity is zero; allowed: planes that hold light");
+}
+
 ScreenStream simulated_stream(const SensorOptions& o) {
   ScreenStream st;
   st.setup = o.setup();
@@ -81,10 +88,7 @@ ScreenStream folder_stream(const std::string& folder) {
     const std::string& f = files[std::size_t(s)];
     Measurement m;
     m.intensities = io::read_cube(f, io::Shape::square, long(setup.planes.size()));
-    double light = 0;
-    for (const Image& plane : m.intensities) light += plane.sum();
-    if (!(light > 0))  // else the loop ends in a division by a zero energy, far from the file
-      throw std::invalid_argument("'" + f + "': every intensity is zero; allowed: planes that hold light");
+    check_light(m.intensities, "'" + f + "'");
     if (truth_cube) {
       m.true_phase = truth_cube->read(s);
       m.true_field = pupil_field(setup, m.true_phase);

@@ -36,6 +36,10 @@ Measurement measure_screen(const SensorOptions& o, const SensorSetup& setup, con
 // (they depend on |z| only).
 std::vector<std::string> sensor_warnings(const SensorOptions& o, const SensorSetup& setup);
 
+// Refuses intensities that hold no light (else the loop ends in a division
+// by a zero energy, far from the input); `source` names them in the message.
+void check_light(const std::vector<Image>& intensities, const std::string& source);
+
 // Screens simulated from the flags (seeds seed + s); prints the plane warnings.
 ScreenStream simulated_stream(const SensorOptions& o);
 

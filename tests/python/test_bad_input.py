@@ -90,6 +90,10 @@ def test_arrays_of_the_wrong_shape_are_refused():
         sensor.reconstruct(np.ones((64, 64)))
     with pytest.raises(ValueError, match="phase screen is 64 x 64, the oversampled grid needs 128 x 128"):
         sensor.simulate(np.zeros((64, 64)))
+    with pytest.raises(ValueError, match="intensities: every intensity is zero; allowed: planes that hold light"):
+        sensor.reconstruct(np.zeros((4, 64, 64)))
+    with pytest.raises(ValueError, match="intensity plane 1 holds NaN or Inf"):
+        sensor.reconstruct(np.full((4, 64, 64), np.nan))
     with pytest.raises(ValueError, match="initial: phase is 32 x 32, the grid is 64 x 64"):
         sensor.reconstruct(np.ones((4, 64, 64)), initial=np.zeros((32, 32)))
     r = sensor.reconstruct(sensor.simulate(sensor.screen(0)))
