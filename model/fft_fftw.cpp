@@ -81,6 +81,13 @@ class PlanPair {
       if (!wisdom.empty()) {
         // Wisdom only: no measuring if this plan is already known.
         aligned_[s] = make(buf, sign, FFTW_MEASURE | FFTW_WISDOM_ONLY);
+        // Not known here: another run may have measured it since this process
+        // imported the file (a long-lived one, such as the Python module's):
+        // its plan, not a second measurement, keeps the two runs' bits equal.
+        if (!aligned_[s]) {
+          fftw_import_wisdom_from_filename(wisdom.c_str());
+          aligned_[s] = make(buf, sign, FFTW_MEASURE | FFTW_WISDOM_ONLY);
+        }
         if (!aligned_[s]) {
           aligned_[s] = make(buf, sign, FFTW_MEASURE);
           measured = true;
