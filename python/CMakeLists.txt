@@ -55,4 +55,6 @@ add_test(NAME python.pytest
                  PYTHONDONTWRITEBYTECODE=1
                  bash ${PROJECT_SOURCE_DIR}/scripts/pytest.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python)
 set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300)
-add_custom_target(nlcwfs_tests_python DEPENDS nlcwfs_python nlcwfs)
+# nlcwfs_tests_python: what the label needs (the module and the command).
+add_custom_target(nlcwfs_tests_python)
+add_dependencies(nlcwfs_tests_python nlcwfs_python nlcwfs)
