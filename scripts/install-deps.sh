@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libkissfft-dev libfftw3-dev
   libgtest-dev googletest libbenchmark-dev
-  libcfitsio-dev libpng-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
+  libcfitsio-dev libpng-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libsqlite3-dev
   verilator yosys zlib1g-dev
   python3-numpy python3-matplotlib python3-scipy python3-astropy
 )

@@ -3,20 +3,21 @@
 //   planes     3, 4 and 5 plane sets built from the design distances
 //   placement  Monte Carlo of random four-plane sets against the symmetric one
 //   sampling   detector pixels per r0 (the grid follows the design calculator)
-// Writes study.json and study.png into --out and prints a table.
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <fstream>
+//   export     the files of a finished study, from its store alone
+// Every (configuration, screen) point runs on --threads workers and is
+// committed to the study's store as it is done; --resume skips the stored
+// ones (docs/architecture.md, "The study runner"). Writes study.json,
+// study.csv, study_points.csv and study.png into --out and prints a table.
 #include <iostream>
+#include <set>
 
-#include "apps/io/atomic_file.hpp"
-#include "apps/io/png_plot.hpp"
 #include "apps/nlcwfs/commands.hpp"
-#include "apps/nlcwfs/job.hpp"
 #include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/study_report.hpp"
+#include "apps/nlcwfs/study_store.hpp"
+#include "apps/nlcwfs/threads_flag.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
-#include "model/random.hpp"
+#include "apps/nlcwfs/worker_pool.hpp"
 
 namespace nlcwfs::app {
 namespace {
@@ -27,216 +28,119 @@ struct StudyOptions {
   OutputOptions out;
   int trials = 200;
   std::string sampling = "2,3,4,5,6,8";
+  int threads = 1;
+  std::string store;  // empty: default_store_path(--out)
+  bool resume = false;
 };
 
-std::string join(const std::vector<double>& z) {
-  std::string s;
-  char buf[32];
-  for (double v : z) {
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    s += (s.empty() ? "" : ",") + std::string(buf);
-  }
-  return s;
+std::vector<StudyConfig> study_configs(const StudyOptions& o) {
+  if (o.kind == "planes") return plane_set_configs(o.sensor);
+  if (o.kind == "placement") return placement_configs(o.sensor, o.trials);
+  if (o.kind == "sampling") return sampling_configs(o.sensor, o.sampling);
+  throw std::invalid_argument("study '" + o.kind + "': allowed: planes, placement, sampling, export");
 }
 
-struct Outcome {
-  std::string name;
-  std::vector<double> planes;
-  double x = 0;  // the study's abscissa (plane count, px per r0, trial)
-  nlohmann::json metrics;
-};
-
-// Simulate and reconstruct the options' screens; the metrics summary.
-nlohmann::json evaluate(const SensorOptions& o) {
-  const Simulation sim = simulate_screens(o);
-  const Reconstruction rec = reconstruct_screens(sim, o.gs());
-  nlohmann::json m = metrics_json(sim, rec);
-  m.erase("per_screen");
-  return m;
+// What the store is checked against on --resume: every input that changes a
+// result (not --threads, --out or --store), and each configuration's grid.
+nlohmann::json describe(const StudyOptions& o, const std::vector<StudyConfig>& configs) {
+  const SensorOptions& s = o.sensor;
+  nlohmann::json inputs{{"diameter", s.diameter}, {"wavelength", s.wavelength}, {"dr0", s.d_r0},
+                        {"px_per_r0", s.px_per_r0}, {"n", s.n}, {"planes", s.planes},
+                        {"detector", s.detector_px}, {"oversample", s.oversample}, {"seed", s.seed},
+                        {"photons", s.photons}, {"poisson", s.poisson}, {"read_noise", s.read_noise},
+                        {"tol", s.tol}, {"max_iter", s.max_iter}, {"fft", s.fft},
+                        {"L0", s.L0}, {"l0", s.l0}};
+  if (o.kind == "placement") inputs["trials"] = o.trials;
+  if (o.kind == "sampling") inputs["sampling"] = o.sampling;
+  nlohmann::json list = nlohmann::json::array();
+  for (const StudyConfig& c : configs) {
+    const SensorSetup setup = c.options.setup();
+    list.push_back({{"name", c.name}, {"planes_m", c.planes}, {"x", c.x}, {"n", setup.grid.n}, {"dx_m", setup.grid.dx}});
+  }
+  return {{"store_version", 1}, {"study", o.kind}, {"screens", s.screens}, {"d_r0", s.d_r0},
+          {"inputs", inputs},   {"configurations", list}};
 }
 
-// Z_near and Z_far: the design's, or those of a given symmetric four-plane set
-// (the paper's 47 km and 180 km at D/r0 = 4, say).
-std::pair<double, double> near_far(const SensorOptions& base) {
-  if (base.planes.empty()) {
-    const Design d = base.design();
-    return {d.z_near, d.z_far};
-  }
-  const std::vector<double> z = parse_number_list("planes", base.planes);
-  if (z.size() != 4)
-    throw std::invalid_argument("planes '" + base.planes + "': a study takes none (the design's) or four planes (-Zn, +Zn, -Zf, +Zf)");
-  double lo = std::fabs(z[0]), hi = lo;
-  for (double v : z) lo = std::min(lo, std::fabs(v)), hi = std::max(hi, std::fabs(v));
-  return {lo, hi};
-}
-
-std::vector<Outcome> study_planes(const SensorOptions& base) {
-  const auto [zn, zf] = near_far(base);
-  const double zm = 0.5 * (zn + zf);
-  const std::vector<std::pair<std::string, std::vector<double>>> sets{
-      {"3: -Zn +Zn +Zf", {-zn, zn, zf}},
-      {"3: -Zn +Zn -Zf", {-zn, zn, -zf}},
-      {"4: -Zn +Zn -Zf +Zf", {-zn, zn, -zf, zf}},
-      {"5: 4 + +(Zn+Zf)/2", {-zn, zn, -zf, zf, zm}},
-      {"5: 4 + -(Zn+Zf)/2", {-zn, zn, -zf, zf, -zm}},
-  };
-  std::vector<Outcome> out;
-  Progress progress("plane set", int(sets.size()));
-  for (const auto& [name, z] : sets) {
-    SensorOptions o = base;
-    o.planes = join(z);
-    out.push_back({name, z, double(z.size()), evaluate(o)});
-    progress.step();
-  }
-  return out;
-}
-
-// Random four-plane sets: two planes before and two after the pupil, each
-// |z| uniform in [Z_near / 4, 1.5 Z_far], in a random loop order; the
-// symmetric design first.
-std::vector<Outcome> study_placement(const SensorOptions& base, int trials) {
-  if (trials < 1 || trials > 100000)
-    throw std::invalid_argument("trials = " + std::to_string(trials) + ": must be from 1 to 100000");
-  const auto [zn, zf] = near_far(base);
-  const std::vector<double> symmetric{-zn, zn, -zf, zf};
-  GaussianRng rng(base.seed ^ 0x5eedULL);
-  std::vector<Outcome> out;
-  Progress progress("plane set", trials + 1);
-  // Every set, the symmetric one too, runs on one grid and detector crop: those
-  // that hold the farthest possible plane.
-  const double lo = 0.25 * zn, hi = 1.5 * zf;
-  SensorOptions widest = base;
-  widest.planes = join({-hi, hi});
-  const SensorSetup wide = widest.setup();
-  auto with_planes = [&](const std::vector<double>& z) {
-    SensorOptions o = base;
-    o.planes = join(z);
-    o.n = wide.grid.n;
-    o.detector_px = wide.detector_px;
-    return o;
-  };
-  out.push_back({"symmetric", symmetric, 0, evaluate(with_planes(symmetric))});
-  progress.step();
-  for (int t = 1; t <= trials; ++t) {
-    std::vector<double> z;
-    for (int k = 0; k < 4; ++k) z.push_back((k < 2 ? -1.0 : 1.0) * (lo + (hi - lo) * rng.uniform()));
-    for (int k = 3; k > 0; --k) std::swap(z[k], z[int(rng.uniform() * (k + 1))]);  // Fisher-Yates
-    out.push_back({"random " + std::to_string(t), z, double(t), evaluate(with_planes(z))});
-    progress.step();
-  }
-  return out;
-}
-
-std::vector<Outcome> study_sampling(const SensorOptions& base, const std::string& list) {
-  std::vector<Outcome> out;
-  const std::vector<double> px = parse_number_list("sampling", list);
-  Progress progress("sampling", int(px.size()));
-  for (double p : px) {
-    SensorOptions o = base;
-    o.px_per_r0 = p;
-    o.n = 0;  // the grid follows the design for each sampling
-    o.detector_px = -1;
-    char name[32];
-    std::snprintf(name, sizeof name, "%g px/r0", p);
-    out.push_back({name, o.setup().planes, p, evaluate(o)});
-    progress.step();
-  }
-  return out;
+void finish(const StudyOptions& o, OutputFolder& folder, const StudyStore& store) {
+  const auto points = store.points();
+  const nlohmann::json results = study_json(store.description(), points);
+  write_study_files(folder, store.description(), points, results);
+  folder.commit();
+  if (o.out.json)
+    std::cout << results.dump(2) << "\n";
+  else
+    print_study_table(results, folder.target());
 }
 
 void run_study(const StudyOptions& o) {
+  const std::vector<StudyConfig> configs = study_configs(o);
+  const nlohmann::json description = describe(o, configs);
+  std::vector<PreparedConfig> prepared = prepare_configs(configs);
   OutputFolder folder(o.out.out);
-  std::vector<Outcome> rows;
-  if (o.kind == "planes")
-    rows = study_planes(o.sensor);
-  else if (o.kind == "placement")
-    rows = study_placement(o.sensor, o.trials);
-  else if (o.kind == "sampling")
-    rows = study_sampling(o.sensor, o.sampling);
-  else
-    throw std::invalid_argument("study '" + o.kind + "': allowed: planes, placement, sampling");
+  StudyStore store = StudyStore::for_run(o.store.empty() ? default_store_path(o.out.out) : o.store, description, o.resume);
 
-  nlohmann::json j{{"study", o.kind}, {"screens", o.sensor.screens}, {"d_r0", o.sensor.d_r0}, {"rows", nlohmann::json::array()}};
-  for (const Outcome& r : rows)
-    j["rows"].push_back({{"name", r.name}, {"planes_m", r.planes}, {"x", r.x}, {"metrics", r.metrics}});
-  if (o.kind == "placement") {
-    const double s0 = rows[0].metrics["rms_wfe_nm"], n0 = rows[0].metrics["iterations"];
-    int better = 0, better_both = 0;
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-      const double s = rows[i].metrics["rms_wfe_nm"], n = rows[i].metrics["iterations"];
-      better += s < s0;
-      better_both += s < s0 && n < n0;
-    }
-    j["fraction_better_wfe"] = double(better) / double(rows.size() - 1);
-    j["fraction_better_both"] = double(better_both) / double(rows.size() - 1);
-  }
-
-  // Picture: residual WFE per configuration (sorted for placement).
-  io::Series wfe{"residual WFE", {}, {}}, strehl{"", {}, {}};
-  std::vector<double> sorted;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    wfe.x.push_back(o.kind == "sampling" ? rows[i].x : double(i));
-    wfe.y.push_back(rows[i].metrics["rms_wfe_nm"].get<double>());
-  }
-  std::vector<io::Series> series{wfe};
-  std::string xlabel = o.kind == "sampling" ? "detector pixels per r0" : "configuration (see study.json rows)";
-  if (o.kind == "placement") {
-    std::vector<double> y(wfe.y.begin() + 1, wfe.y.end());
-    std::sort(y.begin(), y.end());
-    io::Series rank{"random sets, sorted", {}, y}, sym{"symmetric design", {}, {}};
-    for (std::size_t i = 0; i < y.size(); ++i) rank.x.push_back(double(i + 1));
-    sym.x = {1.0, double(std::max<std::size_t>(y.size(), 2))};
-    sym.y = {wfe.y[0], wfe.y[0]};
-    series = {rank, sym};
-    xlabel = "rank of random four-plane set";
-  }
-  io::LinePlotOptions lp;
-  lp.log_y = true;
-  io::line_plot(folder.file("study.png"), series,
-                {"Study: " + o.kind + " (D/r0 = " + std::to_string(int(o.sensor.d_r0)) + ", " +
-                     std::to_string(o.sensor.screens) + " screens)",
-                 xlabel, "residual WFE (nm RMS)", ""},
-                lp);
+  const int screens = o.sensor.screens;
+  std::vector<int> todo;
   {
-    io::AtomicFile f(folder.file("study.json"));
-    std::ofstream os(f.temp_path());
-    os << j.dump(2) << "\n";
-    os.close();
-    if (!os) throw std::runtime_error("cannot write study.json");
-    f.commit();
+    const auto done = store.points();
+    for (std::size_t i = 0; i < done.size(); ++i)
+      if (!done[i]) todo.push_back(int(i));
   }
-  folder.commit();
+  Progress progress("point", int(todo.size()));
+  std::vector<PointRunner> runners(std::size_t(std::max(1, o.threads)));
+  run_parallel(int(todo.size()), o.threads, [&](int worker, int k) {
+    const int i = todo[std::size_t(k)];
+    store.put(i / screens, i % screens, runners[std::size_t(worker)].run(prepared, i / screens, i % screens));
+    progress.step();
+  });
+  finish(o, folder, store);
+}
 
-  if (o.out.json) {
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::printf("study %s: D/r0 = %g, %d screen(s) per configuration\n", o.kind.c_str(), o.sensor.d_r0,
-              o.sensor.screens);
-  std::printf("  %-24s %12s %10s %10s\n", "configuration", "WFE (nm)", "Strehl", "iter");
-  const std::size_t shown = o.kind == "placement" ? std::min<std::size_t>(rows.size(), 11) : rows.size();
-  for (std::size_t i = 0; i < shown; ++i)
-    std::printf("  %-24s %12.3f %10.4f %10.2f\n", rows[i].name.c_str(), rows[i].metrics["rms_wfe_nm"].get<double>(),
-                rows[i].metrics["strehl"].get<double>(), rows[i].metrics["iterations"].get<double>());
-  if (o.kind == "placement")
-    std::printf("  random sets better than symmetric: %.2f%% on WFE, %.2f%% on WFE and iterations\n",
-                100 * j["fraction_better_wfe"].get<double>(), 100 * j["fraction_better_both"].get<double>());
-  std::printf("results in %s/\n", folder.target().c_str());
+// export takes --store, --out and --json only: a study's other flags are in its store.
+void check_export_flags(const CLI::App& c) {
+  static const std::set<std::string> allowed{"kind", "--store", "--out", "--json", "--config", "--help"};
+  for (const CLI::Option* op : c.get_options())
+    if (op->count() > 0 && allowed.count(op->get_name()) == 0)
+      throw std::invalid_argument(op->get_name() +
+                                  ": study export writes a stored study as it is; allowed: --store, --out, --json");
+}
+
+void run_export(const StudyOptions& o, const CLI::App& c) {
+  check_export_flags(c);
+  if (o.store.empty()) throw std::invalid_argument("study export needs --store FILE (the store a study wrote)");
+  const StudyStore store = StudyStore::existing(o.store);
+  std::size_t missing = 0;
+  const auto points = store.points();
+  for (const auto& p : points) missing += p ? 0 : 1;
+  if (missing > 0)
+    throw std::invalid_argument("--store '" + o.store + "': the study is unfinished (" + std::to_string(missing) +
+                                " of " + std::to_string(points.size()) +
+                                " points missing); allowed: a finished store (run the study again with --resume)");
+  OutputFolder folder(o.out.out);
+  finish(o, folder, store);
 }
 
 }  // namespace
 
 void register_study(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
-  CLI::App* c = app.add_subcommand("study", "The paper's studies: plane number, placement, sampling");
-  c->add_option("kind", o->kind, "planes, placement or sampling")->required();
+  CLI::App* c = app.add_subcommand("study", "The paper's studies: plane number, placement, sampling; export a store");
+  c->add_option("kind", o->kind, "planes, placement, sampling, or export (the files of a stored study)")->required();
   o->sensor.screens = 16;  // before the flags, so --help shows it
   add_sensor_flags(c, o->sensor);
   add_output_flags(c, o->out, "Output folder");
   add_integer(c, "--trials", o->trials, "placement: number of random four-plane sets", 1, 100000);
   add_list(c, "--sampling", o->sampling, "sampling: px per r0 values, comma-separated", Bounds::positive());
+  add_threads_flag(c, o->threads);
+  add_text(c, "--store", o->store, "Results store, SQLite (default: <out>.sqlite next to the --out folder)");
+  c->add_flag("--resume", o->resume, "Keep the store's finished points and compute only the others");
   o->out.out = "study";
-  c->callback([o] { run_study(*o); });
+  c->callback([o, c] {
+    if (o->kind == "export")
+      run_export(*o, *c);
+    else
+      run_study(*o);
+  });
 }
 
 }  // namespace nlcwfs::app

@@ -12,6 +12,7 @@
 #include "apps/nlcwfs/progress.hpp"
 #include "apps/nlcwfs/flag_origin.hpp"
 #include "apps/nlcwfs/screen_stream.hpp"
+#include "apps/nlcwfs/unwrap_check.hpp"
 #include "model/phase_screen.hpp"
 #include "model/propagator.hpp"
 #include "model/pupil.hpp"
@@ -100,13 +101,6 @@ Reconstruction reconstruct_screens(const Simulation& sim, const GsConfig& gs, co
     progress.step();
   }
   return out;
-}
-
-// A screen whose unwrapped residual is worse than its wrapped one by more
-// than 2 nm + 10%: the unwrapping, not the loop, failed it (docs/usage.md,
-// "JSON output"; the two scores are model/evaluate.hpp's).
-static bool unwrap_failed(const Score& s) {
-  return s.rms_wfe_nm - s.rms_wfe_wrapped_nm > 2.0 + 0.1 * s.rms_wfe_wrapped_nm;
 }
 
 nlohmann::json metrics_json(const Simulation& sim, const Reconstruction& rec) {

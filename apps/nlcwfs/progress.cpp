@@ -12,9 +12,17 @@ Progress::~Progress() {
   if (tty_ && done_ > 0) std::fprintf(stderr, "\n");
 }
 
-void Progress::step() { advance_to(done_ + 1); }
+void Progress::step() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  draw(done_ + 1);
+}
 
 void Progress::advance_to(int done) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  draw(done);
+}
+
+void Progress::draw(int done) {
   done_ = done;
   if (!tty_) return;
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -1,0 +1,106 @@
+#include "apps/nlcwfs/study_configs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "apps/nlcwfs/typed_flags.hpp"
+#include "model/random.hpp"
+
+namespace nlcwfs::app {
+namespace {
+
+// Z_near and Z_far: the design's, or those of a given symmetric four-plane set
+// (the paper's 47 km and 180 km at D/r0 = 4, say).
+std::pair<double, double> near_far(const SensorOptions& base) {
+  if (base.planes.empty()) {
+    const Design d = base.design();
+    return {d.z_near, d.z_far};
+  }
+  const std::vector<double> z = parse_number_list("planes", base.planes);
+  if (z.size() != 4)
+    throw std::invalid_argument("planes '" + base.planes + "': a study takes none (the design's) or four planes (-Zn, +Zn, -Zf, +Zf)");
+  double lo = std::fabs(z[0]), hi = lo;
+  for (double v : z) lo = std::min(lo, std::fabs(v)), hi = std::max(hi, std::fabs(v));
+  return {lo, hi};
+}
+
+}  // namespace
+
+std::string plane_list(const std::vector<double>& z) {
+  std::string s;
+  char buf[32];
+  for (double v : z) {
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    s += (s.empty() ? "" : ",") + std::string(buf);
+  }
+  return s;
+}
+
+std::vector<StudyConfig> plane_set_configs(const SensorOptions& base) {
+  const auto [zn, zf] = near_far(base);
+  const double zm = 0.5 * (zn + zf);
+  const std::vector<std::pair<std::string, std::vector<double>>> sets{
+      {"3: -Zn +Zn +Zf", {-zn, zn, zf}},
+      {"3: -Zn +Zn -Zf", {-zn, zn, -zf}},
+      {"4: -Zn +Zn -Zf +Zf", {-zn, zn, -zf, zf}},
+      {"5: 4 + +(Zn+Zf)/2", {-zn, zn, -zf, zf, zm}},
+      {"5: 4 + -(Zn+Zf)/2", {-zn, zn, -zf, zf, -zm}},
+  };
+  std::vector<StudyConfig> out;
+  for (const auto& [name, z] : sets) {
+    SensorOptions o = base;
+    o.planes = plane_list(z);
+    out.push_back({name, z, double(z.size()), o});
+  }
+  return out;
+}
+
+// Random four-plane sets: two planes before and two after the pupil, each
+// |z| uniform in [Z_near / 4, 1.5 Z_far], in a random loop order; the
+// symmetric design first.
+std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials) {
+  if (trials < 1 || trials > 100000)
+    throw std::invalid_argument("trials = " + std::to_string(trials) + ": must be from 1 to 100000");
+  const auto [zn, zf] = near_far(base);
+  const std::vector<double> symmetric{-zn, zn, -zf, zf};
+  GaussianRng rng(base.seed ^ 0x5eedULL);
+  // Every set, the symmetric one too, runs on one grid and detector crop: those
+  // that hold the farthest possible plane.
+  const double lo = 0.25 * zn, hi = 1.5 * zf;
+  SensorOptions widest = base;
+  widest.planes = plane_list({-hi, hi});
+  const SensorSetup wide = widest.setup();
+  auto with_planes = [&](const std::vector<double>& z) {
+    SensorOptions o = base;
+    o.planes = plane_list(z);
+    o.n = wide.grid.n;
+    o.detector_px = wide.detector_px;
+    return o;
+  };
+  std::vector<StudyConfig> out{{"symmetric", symmetric, 0, with_planes(symmetric)}};
+  for (int t = 1; t <= trials; ++t) {
+    std::vector<double> z;
+    for (int k = 0; k < 4; ++k) z.push_back((k < 2 ? -1.0 : 1.0) * (lo + (hi - lo) * rng.uniform()));
+    for (int k = 3; k > 0; --k) std::swap(z[k], z[int(rng.uniform() * (k + 1))]);  // Fisher-Yates
+    out.push_back({"random " + std::to_string(t), z, double(t), with_planes(z)});
+  }
+  return out;
+}
+
+std::vector<StudyConfig> sampling_configs(const SensorOptions& base, const std::string& list) {
+  std::vector<StudyConfig> out;
+  for (double p : parse_number_list("sampling", list)) {
+    SensorOptions o = base;
+    o.px_per_r0 = p;
+    o.n = 0;  // the grid follows the design for each sampling
+    o.detector_px = -1;
+    char name[32];
+    std::snprintf(name, sizeof name, "%g px/r0", p);
+    out.push_back({name, o.setup().planes, p, o});
+  }
+  return out;
+}
+
+}  // namespace nlcwfs::app

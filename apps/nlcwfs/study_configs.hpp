@@ -1,0 +1,32 @@
+// The configurations of a study (docs/architecture.md, "The study runner"):
+// each a name, its planes, the study's abscissa and the sensor options it
+// runs with. Built in full before any work, in a fixed order (placement's
+// random sets from their own seeded generator), so a configuration's index
+// names the same configuration in every run, threaded or resumed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "apps/nlcwfs/options.hpp"
+
+namespace nlcwfs::app {
+
+struct StudyConfig {
+  std::string name;
+  std::vector<double> planes;  // m, loop order
+  double x = 0;                // the study's abscissa (plane count, px per r0, trial)
+  SensorOptions options;       // what its screens are simulated and reconstructed with
+};
+
+// planes: 3, 4 and 5 plane sets from Z_near and Z_far.
+std::vector<StudyConfig> plane_set_configs(const SensorOptions& base);
+// placement: the symmetric set, then `trials` random four-plane sets.
+std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials);
+// sampling: one configuration per px-per-r0 value of the list.
+std::vector<StudyConfig> sampling_configs(const SensorOptions& base, const std::string& list);
+
+// z as the --planes flag takes it, every digit kept.
+std::string plane_list(const std::vector<double>& z);
+
+}  // namespace nlcwfs::app
