@@ -8,6 +8,7 @@
 // committed to the study's store as it is done; --resume skips the stored
 // ones (docs/architecture.md, "The study runner"). Writes study.json,
 // study.csv, study_points.csv and study.png into --out and prints a table.
+#include <cstdio>
 #include <iostream>
 #include <set>
 
@@ -75,7 +76,7 @@ void finish(const StudyOptions& o, OutputFolder& folder, const StudyStore& store
 void run_study(const StudyOptions& o) {
   const std::vector<StudyConfig> configs = study_configs(o);
   const nlohmann::json description = describe(o, configs);
-  std::vector<PreparedConfig> prepared = prepare_configs(configs);
+  std::vector<PreparedConfig> prepared = prepare_configs(configs, o.threads);
   OutputFolder folder(o.out.out);
   StudyStore store = StudyStore::for_run(o.store.empty() ? default_store_path(o.out.out) : o.store, description, o.resume);
 
@@ -94,6 +95,9 @@ void run_study(const StudyOptions& o) {
     progress.step();
   });
   finish(o, folder, store);
+  if (!o.out.json)
+    std::printf("points: %zu computed, %zu from the store %s\n", todo.size(), description["configurations"].size() * std::size_t(screens) - todo.size(),
+                store.path().c_str());
 }
 
 // export takes --store, --out and --json only: a study's other flags are in its store.

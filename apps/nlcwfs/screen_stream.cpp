@@ -38,6 +38,7 @@ ScreenStream simulated_stream(const SensorOptions& o) {
     const Image phase = make_phase_screen(sp, *seed);
     return simulate_measurement(setup, o.oversample, phase, fft, o.noise(s));
   };
+  st.any_order = true;
   return st;
 }
 

@@ -26,6 +26,9 @@ struct ScreenStream {
   int count = 0;
   // Screen s (called for s = 0, 1, ... in order), its seed in *seed.
   std::function<Measurement(int s, std::uint64_t* seed)> screen;
+  // screen may be called from several threads at once and in any order (a
+  // simulated screen depends on s alone; a folder is read in order).
+  bool any_order = false;
 };
 
 // Screens simulated from the flags (seeds seed + s); prints the plane warnings.

@@ -1,16 +1,16 @@
 #include "apps/nlcwfs/study_point.hpp"
 
-#include "apps/nlcwfs/memory_limit.hpp"
+#include "apps/nlcwfs/worker_memory.hpp"
 #include "apps/nlcwfs/unwrap_check.hpp"
 #include "model/evaluate.hpp"
 
 namespace nlcwfs::app {
 
-std::vector<PreparedConfig> prepare_configs(const std::vector<StudyConfig>& configs) {
+std::vector<PreparedConfig> prepare_configs(const std::vector<StudyConfig>& configs, int threads) {
   std::vector<PreparedConfig> out;
   for (const StudyConfig& c : configs) {
     PreparedConfig p{simulated_stream(c.options), c.options.gs()};
-    check_run_memory(p.stream.setup, c.options.oversample, true);  // one worker's screen and loop
+    check_workers_memory(p.stream.setup, c.options.oversample, true, threads);
     out.push_back(std::move(p));
   }
   return out;

@@ -29,12 +29,13 @@ struct PointResult {
 };
 
 // Per configuration, made once on the calling thread: the screen source
-// (which prints the plane warnings once) and the setup.
+// (which prints the plane warnings once) and the setup; the memory of
+// `threads` workers checked.
 struct PreparedConfig {
   ScreenStream stream;
   GsConfig gs;
 };
-std::vector<PreparedConfig> prepare_configs(const std::vector<StudyConfig>& configs);
+std::vector<PreparedConfig> prepare_configs(const std::vector<StudyConfig>& configs, int threads);
 
 // A worker's reconstructor, rebuilt only when the worker moves to another
 // configuration (its transfer functions and FFT plans are reused within one).

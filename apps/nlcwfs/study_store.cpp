@@ -34,18 +34,20 @@ const char* const kSchema =
     " iterations INTEGER NOT NULL, converged INTEGER NOT NULL, unwrap_failed INTEGER NOT NULL,"
     " negative_pixels INTEGER NOT NULL, time_s REAL NOT NULL, PRIMARY KEY (config, screen));";
 
-// The first top-level key whose value differs, for the refusal message.
+// What differs, for the refusal message: the first input (a flag), else the
+// first other key (the study, its screens or its configurations).
 std::string first_difference(const nlohmann::json& stored, const nlohmann::json& wanted) {
+  const nlohmann::json& in = wanted.at("inputs");
+  const nlohmann::json was = stored.value("inputs", nlohmann::json::object());
+  for (auto it = in.begin(); it != in.end(); ++it)
+    if (!was.contains(it.key()) || was[it.key()] != it.value())
+      return "input " + it.key() + ": stored " + (was.contains(it.key()) ? was[it.key()].dump() : "nothing") +
+             ", this run " + it.value().dump();
   for (auto it = wanted.begin(); it != wanted.end(); ++it)
-    if (!stored.contains(it.key()) || stored[it.key()] != it.value()) {
-      if (it.value().is_object())
-        for (auto in = it.value().begin(); in != it.value().end(); ++in)
-          if (!stored[it.key()].contains(in.key()) || stored[it.key()][in.key()] != in.value())
-            return it.key() + "." + in.key() + ": stored " +
-                   (stored[it.key()].contains(in.key()) ? stored[it.key()][in.key()].dump() : "nothing") +
-                   ", this run " + in.value().dump();
-      return it.key() + " differs";
-    }
+    if (!stored.contains(it.key()) || stored[it.key()] != it.value())
+      return it.key() == "configurations" ? "the configurations differ"
+                                          : it.key() + ": stored " + stored.value(it.key(), nlohmann::json()).dump() +
+                                                ", this run " + it.value().dump();
   return "the descriptions differ";
 }
 
