@@ -23,11 +23,16 @@ void DesignInput::validate() const {
   require_positive("c_far", c_far, "");
 }
 
-double grid_needed(const Design& d, const DesignInput& in, double z_max) {
+double grid_minimum(const Design& d, const DesignInput& in, double z_max) {
   z_max = std::fabs(z_max);
   const double beam_px = std::ceil((in.diameter + 2.0 * in.wavelength * z_max / d.r0) / d.dx - 1e-9);
   const double alias_px = std::ceil(in.wavelength * z_max / (d.dx * d.dx) - 1e-9);
   const double need = std::max(beam_px + std::fmod(beam_px, 2.0), alias_px);
+  return need + std::fmod(need, 2.0);
+}
+
+double grid_needed(const Design& d, const DesignInput& in, double z_max) {
+  const double need = grid_minimum(d, in, z_max);
   if (!(need <= kMaxDesignGrid)) return std::isnan(need) ? INFINITY : need;
   double p = 1.0;
   while (p < need) p *= 2.0;
@@ -54,6 +59,15 @@ int next_power_of_two(int v) {
   int p = 1;
   while (p < v) p *= 2;
   return p;
+}
+
+int next_smooth_size(int v) {
+  for (int n = std::max(2, v + v % 2);; n += 2) {
+    int m = n;
+    for (int f : {2, 3, 5})
+      while (m % f == 0) m /= f;
+    if (m == 1) return n;
+  }
 }
 
 std::vector<double> Design::planes() const { return {-z_near, z_near, -z_far, z_far}; }

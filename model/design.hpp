@@ -55,6 +55,11 @@ constexpr double kMaxDesignGrid = 1073741824.0;
 // d needs r0 and dx.
 double grid_needed(const Design& d, const DesignInput& in, double z_max);
 
+// The smallest even grid side that holds planes out to |z| = z_max (the
+// beam crop and the unaliased transfer function), before any rounding;
+// grid_needed rounds it up to a power of two.
+double grid_minimum(const Design& d, const DesignInput& in, double z_max);
+
 // Size the beam, detector crop and grid of `d` for planes out to |z| = z_max
 // (design_sensor does this for Z_far; a user's own plane list may reach further).
 // Throws std::invalid_argument when the grid would exceed kMaxDesignGrid.
@@ -66,5 +71,11 @@ double fresnel_number(double diameter, double wavelength, double z);
 double scale_distance(double z, double d_from, double lambda_from, double d_to, double lambda_to);
 
 int next_power_of_two(int v);
+
+// The smallest even 2^a 3^b 5^c (a >= 1) >= v: sizes both FFT backends
+// transform fast (FFTW, and KISS's radix 2, 3, 4 and 5 butterflies); the
+// studies' grids use them (docs/architecture.md, "The study runner"). The
+// hardware FFT is radix 2, so the design calculator keeps powers of two.
+int next_smooth_size(int v);
 
 }  // namespace nlcwfs

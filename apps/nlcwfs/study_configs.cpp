@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "apps/nlcwfs/study_grid.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
 #include "model/random.hpp"
 
@@ -52,7 +53,7 @@ std::vector<StudyConfig> plane_set_configs(const SensorOptions& base) {
   for (const auto& [name, z] : sets) {
     SensorOptions o = base;
     o.planes = plane_list(z);
-    out.push_back({name, z, double(z.size()), o});
+    out.push_back({name, z, double(z.size()), with_own_grid(o)});
   }
   return out;
 }
@@ -66,18 +67,13 @@ std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials
   const auto [zn, zf] = near_far(base);
   const std::vector<double> symmetric{-zn, zn, -zf, zf};
   GaussianRng rng(base.seed ^ 0x5eedULL);
-  // Every set, the symmetric one too, runs on one grid and detector crop: those
-  // that hold the farthest possible plane.
+  // Each set on the grid and detector crop of its own farthest plane
+  // (study_grid.hpp); its screens are cut from the widest (study_point.hpp).
   const double lo = 0.25 * zn, hi = 1.5 * zf;
-  SensorOptions widest = base;
-  widest.planes = plane_list({-hi, hi});
-  const SensorSetup wide = widest.setup();
   auto with_planes = [&](const std::vector<double>& z) {
     SensorOptions o = base;
     o.planes = plane_list(z);
-    o.n = wide.grid.n;
-    o.detector_px = wide.detector_px;
-    return o;
+    return with_own_grid(o);
   };
   std::vector<StudyConfig> out{{"symmetric", symmetric, 0, with_planes(symmetric)}};
   for (int t = 1; t <= trials; ++t) {
@@ -94,8 +90,9 @@ std::vector<StudyConfig> sampling_configs(const SensorOptions& base, const std::
   for (double p : parse_number_list("sampling", list)) {
     SensorOptions o = base;
     o.px_per_r0 = p;
-    o.n = 0;  // the grid follows the design for each sampling
+    o.n = 0;  // the grid follows each sampling's pitch
     o.detector_px = -1;
+    o = with_own_grid(o);
     char name[32];
     std::snprintf(name, sizeof name, "%g px/r0", p);
     out.push_back({name, o.setup().planes, p, o});

@@ -64,5 +64,28 @@ TEST(Design, PowerOfTwo) {
   EXPECT_EQ(next_power_of_two(129), 256);
 }
 
+// Even 2^a 3^b 5^c, the smallest at or above the request.
+TEST(Design, SmoothSize) {
+  EXPECT_EQ(next_smooth_size(1), 2);
+  EXPECT_EQ(next_smooth_size(88), 90);
+  EXPECT_EQ(next_smooth_size(129), 144);
+  EXPECT_EQ(next_smooth_size(131), 144);  // 132 = 4 x 3 x 11, 140 = 4 x 5 x 7
+  EXPECT_EQ(next_smooth_size(250), 250);
+  EXPECT_EQ(next_smooth_size(257), 270);
+  EXPECT_EQ(next_smooth_size(1025), 1080);
+}
+
+// The minimum is even and the power of two the calculator uses is the next at or above it.
+TEST(Design, GridMinimumUnderThePowerOfTwo) {
+  DesignInput in;
+  in.d_r0 = 4;
+  const Design d = design_sensor(in);
+  for (double z : {1e3, 2e4, 47e3, 180e3}) {
+    const double m = grid_minimum(d, in, z);
+    EXPECT_EQ(std::fmod(m, 2.0), 0.0) << z;
+    EXPECT_EQ(grid_needed(d, in, z), double(next_power_of_two(int(m)))) << z;
+  }
+}
+
 }  // namespace
 }  // namespace nlcwfs
