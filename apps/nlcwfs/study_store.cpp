@@ -100,24 +100,28 @@ StudyStore StudyStore::for_run(const std::string& path, const nlohmann::json& de
   // Exclusive locking mode: the first write takes the lock and keeps it until
   // the store is closed, so a second study on the same store stops here.
   s.exec("PRAGMA locking_mode = EXCLUSIVE; BEGIN EXCLUSIVE; COMMIT;");
-  s.exec(kSchema);
+  // The tables and the description in one transaction: a store killed while
+  // it is made holds both or neither.
+  s.exec(std::string("BEGIN;") + kSchema);
   std::string stored;
   {
     Statement q(s.db_, "SELECT value FROM meta WHERE key = 'study'", path);
     if (sqlite3_step(q.get()) == SQLITE_ROW) stored = reinterpret_cast<const char*>(sqlite3_column_text(q.get(), 0));
   }
-  if (resume && !stored.empty() && stored != description.dump())
+  if (resume && !stored.empty() && stored != description.dump()) {
+    s.exec("ROLLBACK;");
     throw std::invalid_argument("--resume: store " + single_quoted(path) + " holds another study (" +
                                 first_difference(nlohmann::json::parse(stored), description) +
                                 "); allowed: the flags it was started with, or a new --store");
+  }
   if (!resume || stored.empty()) {
-    s.exec("BEGIN; DELETE FROM points; DELETE FROM meta;");
+    s.exec("DELETE FROM points; DELETE FROM meta;");
     Statement put(s.db_, "INSERT INTO meta (key, value) VALUES ('study', ?1)", path);
     const std::string text = description.dump();
     sqlite3_bind_text(put.get(), 1, text.c_str(), int(text.size()), SQLITE_TRANSIENT);
     if (sqlite3_step(put.get()) != SQLITE_DONE) throw std::runtime_error("store " + single_quoted(path) + ": " + sqlite3_errmsg(s.db_));
-    s.exec("COMMIT;");
   }
+  s.exec("COMMIT;");
   s.description_ = description;
   return s;
 }
@@ -125,12 +129,21 @@ StudyStore StudyStore::for_run(const std::string& path, const nlohmann::json& de
 StudyStore StudyStore::existing(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw std::invalid_argument("--store " + single_quoted(path) + ": no such file (the store a study wrote)");
-  StudyStore s(path, open_db(path, SQLITE_OPEN_READONLY));
+  // Read-write, though export only reads: a study killed mid-commit leaves a
+  // hot journal, and only a writer may roll it back before reading.
+  StudyStore s(path, open_db(path, SQLITE_OPEN_READWRITE));
   std::string stored;
-  try {
+  bool has_meta = false;
+  {
+    Statement t(s.db_, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'meta'", path);
+    const int rc = sqlite3_step(t.get());
+    if (rc == SQLITE_BUSY || rc == SQLITE_LOCKED)
+      throw std::runtime_error("store " + single_quoted(path) + " is in use by another study; allowed: one study per store");
+    has_meta = rc == SQLITE_ROW;
+  }
+  if (has_meta) {
     Statement q(s.db_, "SELECT value FROM meta WHERE key = 'study'", path);
     if (sqlite3_step(q.get()) == SQLITE_ROW) stored = reinterpret_cast<const char*>(sqlite3_column_text(q.get(), 0));
-  } catch (const std::runtime_error&) {
   }
   if (stored.empty()) throw std::invalid_argument("--store " + single_quoted(path) + ": not a study store (no study description)");
   s.description_ = nlohmann::json::parse(stored);

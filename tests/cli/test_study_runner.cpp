@@ -121,14 +121,14 @@ TEST_F(StudyRunner, KilledStudyResumesToTheSameBytes) {
         continue;
       }
       EXPECT_EQ(ex.rc, 2) << ex.err;
-      EXPECT_TRUE(contains(ex.err, "unfinished")) << ex.err;
       const Result resumed = ok(kPlacement + std::vector<std::string>{"--threads", "1", "--out", "cut", "--resume"});
       const int kept = points_from_store(resumed.out);
-      if (kept == 0) {  // killed before the first point: cut later
+      if (kept == 0) {  // killed before the first point (perhaps before the store was made): cut later
         delay *= 2.0;
         continue;
       }
       midway = true;
+      EXPECT_TRUE(contains(ex.err, "unfinished")) << ex.err;
       EXPECT_GT(kept, 0) << resumed.out;
       EXPECT_LT(kept, kPlacementPoints) << resumed.out;
       expect_same_study_files("whole", "cut");
