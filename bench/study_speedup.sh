@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # The study runner's speed-up (docs/results.md, "Study runner"): one study run
 # at --threads 1 and at --threads 2, one after the other in one go, with the
-# same screens; prints both wall times, the ratio, the reconstructions per
-# core-second of each (points / (wall time x threads)), and checks that both
-# wrote the same study.json. Arguments after the binary are the study's.
+# same screens; prints both wall and CPU times, the ratio, the
+# reconstructions per core-second (points / CPU seconds), and the serial part:
+# a --resume of the finished store, which computes no point and does only
+# what is not spread over the workers (configurations, store, files). On a
+# shared machine the wall times show the share the scheduler gave the run
+# (the "cpu" column, 100% = one core). Checks that both runs wrote the same
+# study.json. Arguments after the binary are the study's.
 #
 #   bash bench/study_speedup.sh build/apps/nlcwfs/nlcwfs placement --dr0 4 \
 #       --planes=-47e3,47e3,-180e3,180e3 --screens 4 --trials 7 --fft fftw
@@ -16,17 +20,30 @@ trap 'rm -rf "$scratch"' EXIT
 # so neither timed run measures any (and the user's wisdom cache is untouched).
 export NLCWFS_FFTW_WISDOM="$scratch/wisdom"
 "$nlcwfs" study "$@" --threads 2 --out "$scratch/warm" > /dev/null
-declare -A wall
-for t in 1 2; do
-  start=$(date +%s.%N)
-  "$nlcwfs" study "$@" --threads "$t" --out "$scratch/t$t" > "$scratch/t$t.txt"
-  wall[$t]=$(echo "$(date +%s.%N) - $start" | bc -l)
-done
+timed() {  # label, then the command; prints "label wall user sys"
+  local label="$1"
+  shift
+  /usr/bin/time -f "$label %e %U %S" -o "$scratch/time" "$@" > "$scratch/$label.txt"
+  cat "$scratch/time"
+}
+{
+  timed t1 "$nlcwfs" study "$@" --threads 1 --out "$scratch/t1"
+  timed t2 "$nlcwfs" study "$@" --threads 2 --out "$scratch/t2"
+  timed serial "$nlcwfs" study "$@" --threads 1 --out "$scratch/t1" --resume
+} > "$scratch/times"
 cmp -s "$scratch/t1/study.json" "$scratch/t2/study.json" || { echo "study.json differs between 1 and 2 threads" >&2; exit 1; }
 points=$(grep -o 'points: [0-9]* computed' "$scratch/t1.txt" | grep -o '[0-9]*')
-printf 'points (reconstructions): %d; study.json identical at 1 and 2 threads\n' "$points"
-for t in 1 2; do
-  printf 'threads %d: %8.2f s wall, %.3f reconstructions per core-second\n' "$t" "${wall[$t]}" \
-    "$(echo "$points / (${wall[$t]} * $t)" | bc -l)"
-done
-printf 'speed-up at 2 threads: %.2f\n' "$(echo "${wall[1]} / ${wall[2]}" | bc -l)"
+awk -v points="$points" '
+  { wall[$1] = $2; cpu[$1] = $3 + $4 }
+  END {
+    printf "points (reconstructions): %d; study.json identical at 1 and 2 threads\n", points
+    for (i = 1; i <= 2; ++i) {
+      k = "t" i
+      printf "threads %d: %7.2f s wall, %7.2f s CPU (cpu %3.0f%%), %.2f reconstructions per core-second\n",
+             i, wall[k], cpu[k], 100 * cpu[k] / wall[k], points / cpu[k]
+    }
+    printf "speed-up at 2 threads (wall): %.2f\n", wall["t1"] / wall["t2"]
+    s = cpu["serial"] / cpu["t1"]
+    printf "serial part (--resume of the finished store): %.2f s CPU, %.1f%% of the 1-thread run: at most %.2f at 2 threads on 2 free cores\n",
+           cpu["serial"], 100 * s, 1 / (s + (1 - s) / 2)
+  }' "$scratch/times"

@@ -87,12 +87,23 @@ void run_study(const StudyOptions& o) {
     for (std::size_t i = 0; i < done.size(); ++i)
       if (!done[i]) todo.push_back(int(i));
   }
+  // With many configurations a worker takes one whole (its points still to
+  // do), so it builds each reconstructor once; with few, single points, so
+  // every worker keeps busy to the end. Either way a point's result is the same.
+  std::vector<std::vector<int>> tasks;
+  const bool whole_configs = configs.size() >= 4 * std::size_t(o.threads);
+  for (int i : todo)
+    if (tasks.empty() || !whole_configs || tasks.back().back() / screens != i / screens)
+      tasks.push_back({i});
+    else
+      tasks.back().push_back(i);
   Progress progress("point", int(todo.size()));
   std::vector<PointRunner> runners(std::size_t(std::max(1, o.threads)));
-  run_parallel(int(todo.size()), o.threads, [&](int worker, int k) {
-    const int i = todo[std::size_t(k)];
-    store.put(i / screens, i % screens, runners[std::size_t(worker)].run(prepared, i / screens, i % screens));
-    progress.step();
+  run_parallel(int(tasks.size()), o.threads, [&](int worker, int k) {
+    for (int i : tasks[std::size_t(k)]) {
+      store.put(i / screens, i % screens, runners[std::size_t(worker)].run(prepared, i / screens, i % screens));
+      progress.step();
+    }
   });
   finish(o, folder, store);
   if (!o.out.json)
