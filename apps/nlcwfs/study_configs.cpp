@@ -67,12 +67,19 @@ std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials
   const auto [zn, zf] = near_far(base);
   const std::vector<double> symmetric{-zn, zn, -zf, zf};
   GaussianRng rng(base.seed ^ 0x5eedULL);
-  // Each set on the grid and detector crop of its own farthest plane
-  // (study_grid.hpp); its screens are cut from the widest (study_point.hpp).
+  // One detector for every set, the crop that holds the farthest possible
+  // plane (a set with far planes would otherwise also get a larger detector
+  // for its near ones, and the comparison would be the detectors'); each set
+  // on the grid of its own farthest plane that holds that crop
+  // (study_grid.hpp), its screens cut from the widest (study_point.hpp).
   const double lo = 0.25 * zn, hi = 1.5 * zf;
+  SensorOptions widest = base;
+  widest.planes = plane_list({-hi, hi});
+  const int detector_px = base.detector_px >= 0 ? base.detector_px : widest.setup().detector_px;
   auto with_planes = [&](const std::vector<double>& z) {
     SensorOptions o = base;
     o.planes = plane_list(z);
+    o.detector_px = detector_px;
     return with_own_grid(o);
   };
   std::vector<StudyConfig> out{{"symmetric", symmetric, 0, with_planes(symmetric)}};

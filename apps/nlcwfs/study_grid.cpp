@@ -21,7 +21,7 @@ SensorOptions with_own_grid(SensorOptions o) {
   double far = 0;
   for (double v : z) far = std::max(far, std::fabs(v));
   const double pupil_px = std::ceil(o.diameter / d.dx);
-  const double need = std::max(grid_minimum(d, in, far), pupil_px + 2);
+  const double need = std::max({grid_minimum(d, in, far), pupil_px + 2, double(o.detector_px)});
   // Past the largest grid the setup refuses it with its own message (n = 0 lets it).
   if (need <= double(kMaxGrid)) o.n = next_smooth_size(int(need));  // 8192 is smooth: never above it
   return o;

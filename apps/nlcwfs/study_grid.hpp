@@ -3,7 +3,7 @@
 // smallest even 2^a 3^b 5^c side that holds the beam and keeps the transfer
 // function unaliased (model/design.hpp, next_smooth_size). A reconstruction
 // costs about N^2 log N, so a near configuration no longer pays for the far
-// one's grid. A given --n is kept.
+// one's grid. The grid also holds a given detector crop; a given --n is kept.
 #pragma once
 
 #include "apps/nlcwfs/options.hpp"
