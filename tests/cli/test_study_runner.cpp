@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_fixture.hpp"
 
 namespace fs = std::filesystem;
@@ -169,6 +171,32 @@ TEST_F(StudyRunner, OneStudyPerStore) {
   EXPECT_EQ(second.rc, 1) << second.err;
   EXPECT_TRUE(contains(second.err, "'shared.sqlite' is in use by another study")) << second.err;
   EXPECT_FALSE(fs::exists(path("b")));
+}
+
+// Each set on its own even 2^a 3^b 5^c grid, and the widest set's numbers
+// (screen, crop, noise) are those of a run with --n at its grid for all
+// (docs/architecture.md, "The study runner").
+TEST_F(StudyRunner, PlacementSetsRunOnTheirOwnSmoothGrids) {
+  const std::vector<std::string> study{"study", "placement", "--dr0", "4", "--screens", "2", "--trials", "5",
+                                       "--oversample", "1", "--max-iter", "5", "--json"};
+  const Result own = ok(study + std::vector<std::string>{"--out", "own"});
+  const nlohmann::json rows = nlohmann::json::parse(own.out)["rows"];
+  std::set<int> sizes;
+  std::size_t widest = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    int n = rows[i]["metrics"]["n"];
+    sizes.insert(n);
+    if (n > rows[widest]["metrics"]["n"].get<int>()) widest = i;
+    EXPECT_EQ(n % 2, 0) << n;
+    for (int f : {2, 3, 5})
+      while (n % f == 0) n /= f;
+    EXPECT_EQ(n, 1) << rows[i]["metrics"]["n"] << " is not 2^a 3^b 5^c";
+  }
+  EXPECT_GT(sizes.size(), 1u) << "the sets' farthest planes differ, so should their grids";
+  const std::string w = std::to_string(rows[widest]["metrics"]["n"].get<int>());
+  const Result fixed = ok(study + std::vector<std::string>{"--n", w, "--out", "fixed"});
+  const nlohmann::json same = nlohmann::json::parse(fixed.out)["rows"][widest];
+  EXPECT_EQ(same["metrics"], rows[widest]["metrics"]) << "set " << widest << " at n = " << w;
 }
 
 TEST_F(StudyRunner, ThreadsFlagIsStrict) {
