@@ -9,9 +9,11 @@ list(FILTER NLCWFS_CMD_SOURCES INCLUDE REGEX "/(cmd_[^/]*|main)\\.cpp$")
 list(FILTER NLCWFS_APP_SOURCES EXCLUDE REGEX "/(cmd_[^/]*|main)\\.cpp$")
 # Threads: signals are taken by a thread of their own (interrupt.hpp).
 find_package(Threads REQUIRED)
+# SQLite: the results store of nlcwfs study (study_store.hpp).
+find_package(SQLite3 REQUIRED)
 add_library(nlcwfs_cli STATIC ${NLCWFS_APP_SOURCES})
 target_link_libraries(nlcwfs_cli PUBLIC nlcwfs_io nlcwfs_model nlcwfs_hls CLI11::CLI11 nlohmann_json::nlohmann_json
-                      Threads::Threads PRIVATE nlcwfs_warnings)
+                      Threads::Threads SQLite::SQLite3 PRIVATE nlcwfs_warnings)
 add_executable(nlcwfs ${NLCWFS_CMD_SOURCES})
 target_link_libraries(nlcwfs PRIVATE nlcwfs_cli nlcwfs_warnings)
 # nlcwfs cosim runs the Verilated RTL (testbench/cosim/) when Verilator was found.

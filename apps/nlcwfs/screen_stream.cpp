@@ -48,6 +48,7 @@ ScreenStream simulated_stream(const SensorOptions& o) {
     *seed = o.screen_seed(s);
     return measure_screen(o, setup, make_phase_screen(sp, *seed), s);
   };
+  st.any_order = true;
   return st;
 }
 
