@@ -11,13 +11,15 @@
 //             + 2 T kMulLatency     the twiddle multipliers of the T =
 //                                   log2 N - 2 stages per transform that
 //                                   have one (hls/params.hpp has_multiplier)
-//             + kTailLatency        the CORDIC tail's pipeline
+//             + kTailLatency        the CORDIC tail's pipeline (with the
+//                                   variant units: + kRelaxLatency)
 //   iteration = 2 (P + 1) pass      (P propagations to the planes, one back;
 //                                    a row pass and a column pass each)
 //   load      = P N^2               detector words, one per clock
 //             + kSqrtLatency        the last amplitude's square root
 //             + kMeanLatency        the serial 1/n_pupil multiply for a0
 //             + kA0Latency          the serial square root of the mean
+//             + kA0GainLatency      a0 / K_n (variant units only, else 0)
 //   unload    = N^2 + kUnloadLatency   phase words out, after one read clock
 //   frame     = load + iterations * iteration + unload
 // Lower bound with L lanes of one sample per clock (docs/architecture.md):
@@ -38,12 +40,13 @@ struct CycleModel {
   int n = 0, log2n = 0, planes = 0;
   int mul_latency = 0, twiddle_stages = 0, tail_latency = 0;
   int sqrt_latency = 0, mean_latency = 0, a0_latency = 0, unload_latency = 0;
+  int a0_gain_latency = 0;
 
   template <class P>
   static constexpr CycleModel of(int planes) {
     return CycleModel{P::N,           P::kLog2N,          planes,          P::kMulLatency,
                       P::kTwiddleStages, P::kTailLatency, P::kSqrtLatency, P::kMeanLatency,
-                      P::kA0Latency,  P::kUnloadLatency};
+                      P::kA0Latency,  P::kUnloadLatency,  P::kA0GainLatency};
   }
   constexpr std::int64_t pass() const {
     return std::int64_t(n) * n + 2 * (n - 1) + 2 * log2n + 3 + mul_latency + 2 * twiddle_stages * mul_latency +
@@ -51,7 +54,7 @@ struct CycleModel {
   }
   constexpr std::int64_t iteration() const { return 2 * (planes + 1) * pass(); }
   constexpr std::int64_t load() const {
-    return std::int64_t(planes) * n * n + sqrt_latency + mean_latency + a0_latency;
+    return std::int64_t(planes) * n * n + sqrt_latency + mean_latency + a0_latency + a0_gain_latency;
   }
   constexpr std::int64_t unload() const { return std::int64_t(n) * n + unload_latency; }
   constexpr std::int64_t frame(int iterations) const { return load() + iterations * iteration() + unload(); }

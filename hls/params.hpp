@@ -60,6 +60,7 @@
 #include "fixedpoint/types.hpp"
 
 #ifndef __SYNTHESIS__
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #endif
@@ -82,7 +83,7 @@ constexpr int popcount_low(std::uint32_t mask, int bits) {
 constexpr std::uint32_t kAllStages = 0xffffffffu;
 
 template <int N_, int DataBits = 18, int CoefBits = 18, int CordicIters = 16, std::uint32_t FwdGrow = kAllStages,
-          std::uint32_t InvGrow = 0>
+          std::uint32_t InvGrow = 0, bool VariantUnits = false>
 struct Params {
   static_assert(is_pow2(N_) && N_ >= 32 && N_ <= 512, "Params: N must be a power of two from 32 to 512");
   static_assert(DataBits >= 8 && DataBits <= 28, "Params: DataBits must be 8..28 (products stay in 64 bits)");
@@ -103,6 +104,12 @@ struct Params {
   static constexpr int kGainBits = 18;     // 1/K_n word, ufixed<18, 0>: 2^-19 relative, below 17-bit data
   static constexpr int kMaxPlanes = 8;
   static constexpr int kMaxIterations = 255;  // 8-bit iteration count in the status word
+  // The GS variant units of issue 9 (hls/relax.hpp, docs/architecture.md,
+  // "The tail unit"): the pupil-amplitude reset and the relaxed amplitude
+  // replacement, switched on per frame by KernelConfig. Without them the
+  // kernel is the plain loop, clock for clock.
+  static constexpr bool kVariantUnits = VariantUnits;
+  static constexpr int kRelaxGuard = 4;  // bits below the amplitude LSB of |U| / K_n and of A - |U| / K_n
 
   static constexpr std::uint32_t kFwdGrow =
       FwdGrow == kAllStages ? ((1u << kLog2N) - 1u) : (FwdGrow & ((1u << kLog2N) - 1u));
@@ -129,6 +136,12 @@ struct Params {
   using Coef = nlcwfs::fixed<Wc, 2, AP_RND_CONV, AP_SAT>;
   using Amp = nlcwfs::ufixed<Wa, 0, AP_RND_CONV, AP_SAT>;
   using Gain = nlcwfs::ufixed<kGainBits, 0, AP_RND_CONV, AP_SAT>;
+  // 1/K_n^2 = 0.3688 < 1/2: 17 bits with 18 fraction bits (fits the 18-bit
+  // signed port of a DSP48E2 multiplier), turns the vectoring magnitude
+  // K_n |U| into |U| / K_n, the stored amplitude's units.
+  using InvGain2 = nlcwfs::ufixed<17, -1>;
+  // |U| / K_n with kRelaxGuard guard bits (< 0.86: no integer bit).
+  using MagAmp = nlcwfs::ufixed<Wa + kRelaxGuard, 0, AP_RND_CONV, AP_SAT>;
   using Angle = nlcwfs::fixed<kAngleBits, 0>;  // wraps: 2 pi = 1 turn = 2^16 LSB
   // Detector word read as an intensity in [0, 1/4): word * 2^-18, so that
   // sqrt gives sqrt(word) 2^-9 < 1/2 directly (no scaling step).
@@ -146,7 +159,12 @@ struct Params {
   static constexpr int kTwiddleStages = kLog2N >= 2 ? kLog2N - 2 : 0;  // per transform
   // The tail: normalise + flip, CordicIters vectoring steps, CordicIters
   // rotation steps, output conversion, mode select.
-  static constexpr int kTailLatency = 2 * CordicIters + 3;
+  // With the variant units, the relaxed amplitude adds kRelaxLatency before
+  // the rotation (hls/relax.hpp): the magnitude's denormalising shift, the
+  // multiply by 1/K_n^2, the multiply by r (A - |U|/K_n on its pre-adder),
+  // the sum with its rounding and clamp.
+  static constexpr int kRelaxLatency = VariantUnits ? 2 * kMulLatency + 2 : 0;
+  static constexpr int kTailLatency = 2 * CordicIters + 3 + kRelaxLatency;
   // Amplitude square root of the load: one non-restoring stage per root bit
   // (a 16-bit word read as ufixed<16,-2>, rooted to Wa + kSqrtGuard bits:
   // radicand 2 (Wa + kSqrtGuard) bits, fixedpoint/sqrt.hpp), then the gain
@@ -160,6 +178,9 @@ struct Params {
   static constexpr int kMeanLatency = 41;
   static constexpr int kA0RootBits = Wa;
   static constexpr int kA0Latency = kA0RootBits + 1;
+  // With the variant units: a0 / K_n for the pupil-amplitude reset, a serial
+  // multiply by the 1/K_n word (one partial product per bit) and a rounding.
+  static constexpr int kA0GainLatency = VariantUnits ? kGainBits + 1 : 0;
   // Unload: one clock of phase-memory read before the first word.
   static constexpr int kUnloadLatency = 1;
 };
@@ -174,11 +195,14 @@ template <int N, int Iters>
 using CordicSweepParams = Params<N, 18, 18, Iters>;  // CORDIC depth at the default widths
 template <int N, int DataBits, int CoefBits>
 using WordParams = Params<N, DataBits, CoefBits>;  // data and coefficient widths chosen apart
+// The default widths with the GS variant units (pupil-amplitude reset, relaxed replacement).
+template <int N>
+using VariantParams = Params<N, 18, 18, 16, kAllStages, 0, true>;
 using TopParams = DefaultParams<128>;  // the synthesis top, hls/top.cpp
 
 // ---------------------------------------------------------------- config --
 // Convergence threshold and 1/n_pupil are generated words (hls/gen/).
-enum class ConfigRule { ok, planes, max_iter, crop, n_pupil, inv_npupil };
+enum class ConfigRule { ok, planes, max_iter, crop, n_pupil, inv_npupil, relax, no_variant_units };
 
 struct KernelConfig {
   int planes = 0;                // P, 1..kMaxPlanes
@@ -187,31 +211,45 @@ struct KernelConfig {
   std::uint64_t tol_sq_n = 0;    // stop when sum over the pupil of (angle change in LSB)^2 < this
   std::uint64_t inv_npupil = 0;  // 1/n_pupil, kInvNpupilFrac fraction bits (41-bit word)
   int n_pupil = 0;
+  // GS variants (issue 9), only on kernels with Params::kVariantUnits:
+  // the pupil amplitude reset to a0 in every support pass, and the
+  // relaxation r of the amplitude replacement |U| + r (A - |U|), an unsigned
+  // Q1.16 word (kRelaxFrac fraction bits, 1..2^17-1: r in (0, 2); 2^16 is
+  // r = 1, the plain projection; 1.3 is 85197, 1.30000305).
+  bool pupil_amplitude = false;
+  std::uint32_t relax = kRelaxOne;
 
   static constexpr int kInvNpupilFrac = 40;
   static constexpr std::uint64_t kInvNpupilMax = (std::uint64_t(1) << (kInvNpupilFrac + 1)) - 1;
+  static constexpr int kRelaxFrac = 16;
+  static constexpr std::uint32_t kRelaxOne = std::uint32_t(1) << kRelaxFrac;
+  static constexpr std::uint32_t kRelaxMax = (std::uint32_t(1) << (kRelaxFrac + 1)) - 1;
+  constexpr bool variant_in_use() const { return pupil_amplitude || relax != kRelaxOne; }
 
   // The first violated rule (ConfigRule::ok if none). n: the kernel's N;
-  // max_planes, max_iters: Params::kMaxPlanes / kMaxIterations. The kernel
-  // turns a violation into the status bit `bad_config` (no frame is run);
-  // the host throws the message of validate().
-  constexpr ConfigRule check(int n, int max_planes, int max_iters) const {
+  // max_planes, max_iters, variant_units: Params::kMaxPlanes /
+  // kMaxIterations / kVariantUnits. The kernel turns a violation into the
+  // status bit `bad_config` (no frame is run); the host throws the message
+  // of validate().
+  constexpr ConfigRule check(int n, int max_planes, int max_iters, bool variant_units = false) const {
     return (planes < 1 || planes > max_planes)                 ? ConfigRule::planes
            : (max_iter < 1 || max_iter > max_iters)            ? ConfigRule::max_iter
            : (crop_lo < 0 || crop_hi > n || crop_lo >= crop_hi) ? ConfigRule::crop
            : (n_pupil < 1 || n_pupil > n * n)                  ? ConfigRule::n_pupil
            : (inv_npupil == 0 || inv_npupil > kInvNpupilMax)   ? ConfigRule::inv_npupil
+           : (relax == 0 || relax > kRelaxMax)                 ? ConfigRule::relax
+           : (variant_in_use() && !variant_units)              ? ConfigRule::no_variant_units
                                                                : ConfigRule::ok;
   }
   template <class P>
   constexpr ConfigRule check_for() const {
-    return check(P::N, P::kMaxPlanes, P::kMaxIterations);
+    return check(P::N, P::kMaxPlanes, P::kMaxIterations, P::kVariantUnits);
   }
 
 #ifndef __SYNTHESIS__
   // Throws std::invalid_argument naming the bad value and what is allowed.
-  void validate(int n, int max_planes, int max_iters) const {
-    switch (check(n, max_planes, max_iters)) {
+  void validate(int n, int max_planes, int max_iters, bool variant_units = false) const {
+    switch (check(n, max_planes, max_iters, variant_units)) {
       case ConfigRule::ok: return;
       case ConfigRule::planes:
         throw std::invalid_argument("hls kernel: planes = " + std::to_string(planes) + ": allowed 1.." +
@@ -228,11 +266,28 @@ struct KernelConfig {
       case ConfigRule::inv_npupil:
         throw std::invalid_argument("hls kernel: inv_npupil = " + std::to_string(inv_npupil) +
                                     ": the 1/n_pupil word must be 1..2^41-1");
+      case ConfigRule::relax:
+        throw std::invalid_argument("hls kernel: relax word = " + std::to_string(relax) +
+                                    ": allowed 1..2^17-1 (Q1.16, r in (0, 2))");
+      case ConfigRule::no_variant_units:
+        throw std::invalid_argument(std::string("hls kernel: ") +
+                                    (pupil_amplitude ? "pupil_amplitude" : "relax word = " + std::to_string(relax)) +
+                                    ": this kernel has no GS variant units (Params::kVariantUnits); allowed: "
+                                    "pupil_amplitude off and relax = 2^16 (r = 1)");
     }
   }
   template <class P>
   void validate_for() const {
-    validate(P::N, P::kMaxPlanes, P::kMaxIterations);
+    validate(P::N, P::kMaxPlanes, P::kMaxIterations, P::kVariantUnits);
+  }
+  // The Q1.16 word of a relaxation r (nearest); throws outside (0, 2) or
+  // where r rounds to 0.
+  static std::uint32_t relax_word(double r) {
+    const double w = std::nearbyint(r * double(kRelaxOne));
+    if (!(r > 0.0 && r < 2.0) || w < 1.0 || w > double(kRelaxMax))
+      throw std::invalid_argument("hls kernel: amplitude relaxation = " + std::to_string(r) +
+                                  ": allowed (0, 2), in steps of 2^-16");
+    return static_cast<std::uint32_t>(w);
   }
 #endif
 };

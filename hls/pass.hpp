@@ -63,6 +63,10 @@ struct PassInputs {
   const std::uint8_t* pupil = nullptr;
   int crop_lo = 0, crop_hi = 0;
   typename P::Data a0 = typename P::Data(0);
+  // The GS variants (Params::kVariantUnits; hls/tail.hpp).
+  bool pupil_amplitude = false;
+  typename P::Amp a0_gain = typename P::Amp(0);
+  std::uint32_t relax = KernelConfig::kRelaxOne;
 };
 
 // The pass inputs of transfer step `step` from a whole table set.
@@ -75,6 +79,8 @@ PassInputs<P> pass_inputs(const Tables<P>& t, int step, const typename P::Data& 
   in.crop_lo = t.config.crop_lo;
   in.crop_hi = t.config.crop_hi;
   in.a0 = a0;
+  in.pupil_amplitude = t.config.pupil_amplitude;
+  in.relax = t.config.relax;
   return in;
 }
 
@@ -102,6 +108,9 @@ class PassEngine {
     tc.amp = mem.amp[spec.plane];
     tc.pupil = in.pupil;
     tc.phase = mem.phase;
+    tc.pupil_amplitude = in.pupil_amplitude;
+    tc.a0_gain = in.a0_gain;
+    tc.relax = in.relax;
 #ifndef __SYNTHESIS__
     const long budget = CycleModel::of<P>(1).pass() + 16;
 #endif

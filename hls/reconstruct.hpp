@@ -19,12 +19,16 @@
 //   a0:     the start amplitude a0 = sqrt(sum / n_pupil) 2^-9, the model's
 //           "plane-1 energy spread over the pupil": a serial multiply by the
 //           1/n_pupil word (one bit per clock, kMeanLatency) and a serial
-//           square root (one root bit per clock, kA0Latency).
+//           square root (one root bit per clock, kA0Latency). With the
+//           variant units (Params::kVariantUnits) also a0 / K_n for the
+//           pupil-amplitude reset: a serial multiply by the 1/K_n word (one
+//           bit per clock) and a rounding, kA0GainLatency.
 //   loop:   for it < max_iter:
 //             for k < P: row pass (step k), column pass (step k, replace
 //                        the amplitude with plane k's inside the window)
 //             row pass (step P), column pass (step P, pupil support, angle,
-//                        metric = sum over the pupil of (angle - previous)^2)
+//                        metric = sum over the pupil of (angle - previous)^2;
+//                        with pupil_amplitude, a0 along the angle on the pupil)
 //             metric -> metric stream; stop when metric < tol_sq_n
 //           The first row pass of the frame reads a0 on the pupil (flat
 //           phase) instead of the buffer.
@@ -196,6 +200,28 @@ NLCWFS_HLS_LOOP(a0_loop)
   return a0;
 }
 
+// a0 / K_n in Amp's format, for the pupil-amplitude reset: one partial
+// product a0 2^-(b+1) per set bit b of the 1/K_n word per clock (MSB first;
+// exact in the product's format), then the rounding (one clock).
+template <class P, class Probe>
+typename P::Amp start_amplitude_gain(const typename P::Amp& a0, const typename P::Gain& inv_gain,
+                                     SaturationCounter& sat, Probe& probe) {
+  using Product = nlcwfs::ufixed<P::Wa + P::kGainBits, 0>;  // Amp x Gain, exact
+  const std::uint64_t g = static_cast<std::uint64_t>(nlcwfs::raw_bits(inv_gain));
+  const Product a = a0;
+  Product acc = Product(0);
+  long clocks = 0;
+NLCWFS_HLS_LOOP(a0_gain_loop)
+  for (int b = 0; b < P::kGainBits; ++b) {
+    NLCWFS_HLS_PRAGMA(HLS PIPELINE II = 1)
+    if ((g >> (P::kGainBits - 1 - b)) & 1u) acc = acc + (a >> (b + 1));
+    ++clocks;
+  }
+  ++clocks;
+  probe.load(clocks);
+  return nlcwfs::quantise<typename P::Amp>(acc, &sat);
+}
+
 template <class P, class OutStream, class Probe>
 void unload_phase(OutStream& phase_out, const Memories<P>& mem, Probe& probe) {
   Link<std::uint16_t> rd;  // the phase memory's read register
@@ -244,6 +270,9 @@ std::uint64_t reconstruct(InStream& intensity, OutStream& phase_out, MetricOut& 
   in.crop_lo = cfg.crop_lo;
   in.crop_hi = cfg.crop_hi;
   in.a0 = a0;
+  in.pupil_amplitude = cfg.pupil_amplitude;
+  in.relax = cfg.relax;
+  if (P::kVariantUnits) in.a0_gain = detail::start_amplitude_gain<P>(typename P::Amp(a0), t.inv_gain, sat, probe);
 NLCWFS_HLS_LOOP(frame_loop)
   for (int it = 0; it < cfg.max_iter; ++it) {
     NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 1 max = 20)

@@ -10,11 +10,16 @@
 //            bits of a CORDIC vectoring of x, replayed on (A, 0) with A the
 //            stored amplitude of this plane and pixel (1/K_n already folded
 //            into A): A e^{i arg x}. Outside the window x unchanged (nothing
-//            was measured there);
+//            was measured there). With the variant units (Params::
+//            kVariantUnits) the rotation replays the relaxed amplitude
+//            R = max(0, |x|/K_n + r (A - |x|/K_n)) instead (hls/relax.hpp),
+//            which is A itself at r = 1;
 //   support  outside the pupil 0; inside, x unchanged, and the angle of x in
 //            16-bit turns replaces the previous loop's angle in the phase
 //            memory, its change (wrapped: 2 pi is no change) squared and
-//            added to the convergence metric.
+//            added to the convergence metric. With the pupil-amplitude reset
+//            on, inside the pupil the output is a0 e^{i arg x} instead (the
+//            rotation of a0 / K_n by the same direction bits).
 // The amplitude and phase memories are indexed by the pixel address a = row
 // N + column. Each address occurs once per pass, so the phase read and the
 // phase write of one pixel never meet another pixel's.
@@ -28,6 +33,7 @@
 #include "fixedpoint/saturation.hpp"
 #include "fixedpoint/types.hpp"
 #include "hls/params.hpp"
+#include "hls/relax.hpp"
 
 namespace nlcwfs {
 namespace hls {
@@ -41,6 +47,10 @@ struct TailContext {
   const typename P::Amp* amp = nullptr;     // this pass's amplitude plane (replace)
   const std::uint8_t* pupil = nullptr;      // support
   typename P::Angle* phase = nullptr;       // previous loop's angles (support)
+  // Variant units only (Params::kVariantUnits):
+  bool pupil_amplitude = false;                    // support: output a0 e^{i arg x} on the pupil
+  typename P::Amp a0_gain = typename P::Amp(0);    // a0 / K_n
+  std::uint32_t relax = KernelConfig::kRelaxOne;   // replace: Q1.16 relaxation r
 };
 
 template <class P>
@@ -54,8 +64,9 @@ fx::complex<typename P::Data> tail_unit(const fx::complex<typename P::InvOut>& x
   const int a = row * P::N + col;
   if (c.mode == TailMode::replace) {
     if (row < c.crop_lo || row >= c.crop_hi || col < c.crop_lo || col >= c.crop_hi) return u;
-    const auto dirs = fx::cordic_vector<P::kCordicIters, P::kCordicGuard>(u.re, u.im).dirs;
-    return fx::cordic_rotate<P::kCordicIters, P::kCordicGuard, Data>(c.amp[a], dirs, &sat);
+    const auto v = fx::cordic_vector<P::kCordicIters, P::kCordicGuard>(u.re, u.im);
+    const typename P::Amp r = P::kVariantUnits ? relaxed_amplitude<P>(v.magnitude, c.amp[a], c.relax, sat) : c.amp[a];
+    return fx::cordic_rotate<P::kCordicIters, P::kCordicGuard, Data>(r, v.dirs, &sat);
   }
   if (!c.pupil[a]) return DataC();
   using Angle = typename P::Angle;
@@ -65,6 +76,8 @@ fx::complex<typename P::Data> tail_unit(const fx::complex<typename P::InvOut>& x
   const std::int64_t dr = static_cast<std::int64_t>(nlcwfs::raw_bits(d));
   metric += static_cast<std::uint64_t>(dr * dr);
   c.phase[a] = ang;
+  if (P::kVariantUnits && c.pupil_amplitude)
+    return fx::cordic_rotate<P::kCordicIters, P::kCordicGuard, Data>(c.a0_gain, dirs, &sat);
   return u;
 }
 

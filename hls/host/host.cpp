@@ -24,6 +24,7 @@ const std::vector<KernelInstance>& all_instances() {
     std::vector<KernelInstance> v = host_instances_default();
     for (const auto& i : host_instances_sweep64()) v.push_back(i);
     for (const auto& i : host_instances_sweep128()) v.push_back(i);
+    for (const auto& i : host_instances_variant()) v.push_back(i);
     return v;
   }();
   return all;
@@ -36,9 +37,10 @@ std::string widths_text(const FixedWidths& w) {
          std::to_string(w.cordic_iters);
 }
 
-const KernelInstance* find_instance(int n, const FixedWidths& w) {
+const KernelInstance* find_instance(int n, const FixedWidths& w, bool variant_units) {
   for (const auto& i : all_instances())
-    if (i.n == n && i.data_bits == w.data_bits && i.coef_bits == w.coef_bits && i.cordic_iters == w.cordic_iters)
+    if (i.n == n && i.data_bits == w.data_bits && i.coef_bits == w.coef_bits && i.cordic_iters == w.cordic_iters &&
+        i.variant_units == variant_units)
       return &i;
   return nullptr;
 }
@@ -113,12 +115,27 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
   const auto t0 = std::chrono::steady_clock::now();
   setup.validate();
   config.validate();
-  // The kernel runs the plain loop only (docs/architecture.md, section 8).
-  if (!config.variant_in_use().empty())
-    throw std::invalid_argument("hls host: the GS variant '" + config.variant_in_use() +
-                                "' is not in the fixed-point kernel; allowed: the plain loop (its default value)");
+  // The kernel has two of the GS variants (docs/architecture.md, "The tail
+  // unit"); the others are refused by name.
+  GsConfig others = config;
+  others.pupil_amplitude = false;
+  others.amplitude_relax = 1.0;
+  if (!others.variant_in_use().empty())
+    throw std::invalid_argument("hls host: the GS variant '" + others.variant_in_use() +
+                                "' is not in the fixed-point kernel; allowed: pupil_amplitude and amplitude_relax "
+                                "(the others at their default value)");
+  const std::uint32_t relax = KernelConfig::relax_word(config.amplitude_relax);
+  const bool variant_units = config.pupil_amplitude || relax != KernelConfig::kRelaxOne;
   const int n = setup.grid.n;
-  const KernelInstance* inst = find_instance(n, widths);
+  const KernelInstance* inst = find_instance(n, widths, variant_units);
+  if (!inst && variant_units) {
+    std::ostringstream s;
+    s << "hls host: no fixed-point kernel with the GS variant units (pupil_amplitude, amplitude_relax) for n = " << n
+      << " with " << widths_text(widths) << "; built: the default widths at n =";
+    for (const auto& i : all_instances())
+      if (i.variant_units) s << " " << i.n;
+    throw std::invalid_argument(s.str());
+  }
   if (!inst) {
     std::ostringstream s;
     s << "hls host: no fixed-point kernel for n = " << n << " with " << widths_text(widths) << "; sizes built:";
@@ -147,7 +164,9 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
   const double gain = widths.gain > 0.0 ? widths.gain : auto_gain(setup, intensities);
   FixedOutcome out;
   const std::vector<std::uint16_t> words = to_detector_words(setup, intensities, gain, &out.detector_saturations);
-  const TableWords tables = generate_tables(table_spec(setup, config, widths));
+  TableWords tables = generate_tables(table_spec(setup, config, widths));
+  tables.config.pupil_amplitude = config.pupil_amplitude;
+  tables.config.relax = relax;
   KernelRun run;
   run.tables = &tables;
   run.words = &words;

@@ -91,16 +91,18 @@ struct KernelInstance {
   int n;
   int data_bits, coef_bits, cordic_iters;
   KernelFn fn;
+  bool variant_units;  // Params::kVariantUnits
 };
 
 // Defined in the hls/host/instances_*.cpp files.
 std::vector<KernelInstance> host_instances_default();
 std::vector<KernelInstance> host_instances_sweep64();
 std::vector<KernelInstance> host_instances_sweep128();
+std::vector<KernelInstance> host_instances_variant();
 
 template <class P>
 constexpr KernelInstance instance_of() {
-  return KernelInstance{P::N, P::W, P::Wc, P::kCordicIters, &run_kernel<P>};
+  return KernelInstance{P::N, P::W, P::Wc, P::kCordicIters, &run_kernel<P>, P::kVariantUnits};
 }
 
 // Host conversions, shared by host.cpp and the tests.
@@ -111,7 +113,7 @@ std::vector<std::uint16_t> to_detector_words(const SensorSetup& setup, const std
                                              double gain, long* clamped);
 TableSpec table_spec(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths);
 
-// Find the instance for n and widths, or nullptr.
-const KernelInstance* find_instance(int n, const FixedWidths& w);
+// Find the instance for n and widths, with or without the GS variant units, or nullptr.
+const KernelInstance* find_instance(int n, const FixedWidths& w, bool variant_units = false);
 
 }  // namespace nlcwfs::hls

@@ -50,6 +50,24 @@ TEST(HlsConfig, KernelConfigRejectsBadValues) {
   expect_error(with([](KernelConfig& c) { c.crop_lo = 30; }), "detector window");
   expect_error(with([](KernelConfig& c) { c.n_pupil = 0; }), "n_pupil = 0");
   expect_error(with([](KernelConfig& c) { c.inv_npupil = 0; }), "inv_npupil");
+  expect_error(with([](KernelConfig& c) { c.relax = 0; }), "relax word = 0");
+  expect_error(with([](KernelConfig& c) { c.relax = 1u << 17; }), "allowed 1..2^17-1");
+  // Without the variant units a frame cannot ask for them.
+  expect_error(with([](KernelConfig& c) { c.pupil_amplitude = true; }), "no GS variant units");
+  expect_error(with([](KernelConfig& c) { c.relax = 85197; }), "relax word = 85197");
+  KernelConfig v = good();
+  v.pupil_amplitude = true;
+  v.relax = KernelConfig::relax_word(1.3);
+  EXPECT_NO_THROW(v.validate_for<VariantParams<32>>());
+}
+
+TEST(HlsConfig, RelaxWordIsQ1_16) {
+  EXPECT_EQ(KernelConfig::relax_word(1.0), 65536u);
+  EXPECT_EQ(KernelConfig::relax_word(1.3), 85197u);  // 1.30000305
+  EXPECT_EQ(KernelConfig::relax_word(0.5), 32768u);
+  expect_error([] { KernelConfig::relax_word(2.0); }, "amplitude relaxation = 2");
+  expect_error([] { KernelConfig::relax_word(0.0); }, "allowed (0, 2)");
+  expect_error([] { KernelConfig::relax_word(1e-6); }, "allowed (0, 2)");
 }
 
 TEST(HlsConfig, TableSpecRejectsBadValues) {
@@ -110,9 +128,15 @@ TEST(HlsConfig, HostRejectsGsVariants) {
   GsConfig order;
   order.order = {3, 2, 1, 0};
   expect_error([&] { reconstruct_fixed(c.setup, order, c.truth.intensities); }, "variant 'order'");
-  GsConfig relax;
-  relax.amplitude_relax = 1.5;
-  expect_error([&] { reconstruct_fixed(c.setup, relax, c.truth.intensities); }, "variant 'amplitude_relax'");
+  GsConfig momentum;
+  momentum.momentum = 0.5;
+  expect_error([&] { reconstruct_fixed(c.setup, momentum, c.truth.intensities); }, "variant 'momentum'");
+  // The kernel's own variants do not hide another one.
+  GsConfig mixed;
+  mixed.pupil_amplitude = true;
+  mixed.amplitude_relax = 1.3;
+  mixed.replace_whole_grid = true;
+  expect_error([&] { reconstruct_fixed(c.setup, mixed, c.truth.intensities); }, "variant 'replace_whole_grid'");
   GsConfig step;
   step.change_of_gs_step = true;
   expect_error([&] { reconstruct_fixed(c.setup, step, c.truth.intensities); }, "variant 'change_of_gs_step'");

@@ -6,6 +6,8 @@
 //   pass = N^2 + 2(N-1) + (2 log2 N + 3) + 3 (multiply) + 2 (log2 N - 2) 3
 //          (twiddle multipliers) + 2*16+3 (tail)
 //   load = P N^2 + 23 (square root) + 41 (mean) + 18 (a0); unload = N^2 + 1
+// With the GS variant units (VariantParams): the tail + 2*3+2 (the relaxed
+// amplitude), the load + 18+1 (a0 / K_n).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -33,6 +35,11 @@ TEST(HlsCycles, ExactFigures) {
   EXPECT_EQ(CycleModel::of<DefaultParams<32>>(4).pass(), 1024 + 62 + 13 + 3 + 18 + 35);
   EXPECT_EQ(CycleModel::of<DefaultParams<512>>(3).iteration(), 8 * (262144 + 1022 + 21 + 3 + 42 + 35));
   EXPECT_EQ((CycleModel::of<CordicSweepParams<64, 8>>(2).pass()), 4096 + 126 + 15 + 3 + 24 + 19);
+  constexpr CycleModel v = CycleModel::of<VariantParams<128>>(4);
+  EXPECT_EQ(v.pass(), 16723 + 8);
+  EXPECT_EQ(v.iteration(), 10 * (16723 + 8));
+  EXPECT_EQ(v.load(), 4 * 16384 + 23 + 41 + 18 + 19);
+  EXPECT_EQ(v.frame(10), v.load() + 10 * 167310 + 16385);
   EXPECT_LE(m.ratio_to_bound(), 1.03);
   std::printf("N 128, P 4: pass %lld, iteration %lld cycles, bound %.0f, ratio %.4f\n",
               static_cast<long long>(m.pass()), static_cast<long long>(m.iteration()), m.bound(), m.ratio_to_bound());
@@ -61,17 +68,21 @@ TEST(HlsCycles, PassEngineEqualsModel) {
   pass_matches_model<DefaultParams<256>>();
   pass_matches_model<DefaultParams<512>>();
   pass_matches_model<CordicSweepParams<64, 8>>();
+  pass_matches_model<VariantParams<32>>();
+  pass_matches_model<VariantParams<128>>();
 }
 
 // A whole frame: the probe's load, every pass, the unload, each equal to the
 // model, at 3 loops (tol 0 forces them).
-TEST(HlsCycles, FramePhasesEqualModel) {
-  using P = DefaultParams<32>;
+template <class P>
+void frame_phases_equal_model(bool variants_on) {
   const test::Case c = test::make_case(4.0, 1, 2);
   TableSpec spec = table_spec(c.setup, GsConfig(), FixedWidths());
   spec.tol_m = 0.0;
   spec.max_iter = 3;
-  const TableWords words = generate_tables(spec);
+  TableWords words = generate_tables(spec);
+  words.config.pupil_amplitude = variants_on;
+  words.config.relax = variants_on ? KernelConfig::relax_word(1.3) : KernelConfig::kRelaxOne;
   const std::vector<std::uint16_t> det =
       to_detector_words(c.setup, c.truth.intensities, auto_gain(c.setup, c.truth.intensities), nullptr);
   KernelRun run;
@@ -86,6 +97,14 @@ TEST(HlsCycles, FramePhasesEqualModel) {
   EXPECT_EQ(r.cycles.pass_max, m.pass());
   EXPECT_EQ(r.cycles.passes, 3 * m.iteration());
   EXPECT_EQ(r.cycles.total(), m.frame(3));
+}
+
+TEST(HlsCycles, FramePhasesEqualModel) { frame_phases_equal_model<DefaultParams<32>>(false); }
+
+// The variant units cost the same clocks whether a frame uses them or not.
+TEST(HlsCycles, FramePhasesEqualModelWithVariantUnits) {
+  frame_phases_equal_model<VariantParams<32>>(false);
+  frame_phases_equal_model<VariantParams<32>>(true);
 }
 
 }  // namespace
