@@ -7,10 +7,13 @@
 // same screens and scores both with score_reconstruction. Per order and
 // engine: mean loops, not converged, mean / median WFE, failed unwraps
 // (issue 9's definition), and for the C model the clocks it counted per
-// frame.
+// frame. --pupamp and --relax r run the kernel's GS variants (the pupil
+// amplitude reset to a0, the relaxed replacement; hls/relax.hpp) on both
+// engines; the rows then name them after the order.
 //
 //   build/bench/bench_hls_plane_order [--config paper|default] [--oversample K]
 //       [--screens S] [--seed SEED] [--fft kiss|fftw] [--order 0123]...
+//       [--pupamp on|off] [--relax R]
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -32,6 +35,8 @@ struct Options {
   std::uint64_t seed = 501;
   FftBackend fft = FftBackend::fftw;
   std::vector<std::string> orders;
+  bool pupamp = false;
+  double relax = 1.0;
 };
 
 Options parse(int argc, char** argv) {
@@ -46,6 +51,8 @@ Options parse(int argc, char** argv) {
     else if (a == "--seed") o.seed = std::stoull(v);
     else if (a == "--fft") o.fft = parse_fft_backend(v);
     else if (a == "--order") o.orders.push_back(v);
+    else if (a == "--pupamp" && (v == "on" || v == "off")) o.pupamp = v == "on";
+    else if (a == "--relax") o.relax = std::stod(v);
     else throw std::invalid_argument(a + " " + v + ": unknown option");
   }
   if (o.screens < 1) throw std::invalid_argument("screens = " + std::to_string(o.screens) + ": must be >= 1");
@@ -99,6 +106,12 @@ int run(const Options& o) {
                setup.grid.n, o.screens, static_cast<unsigned long long>(o.seed));
   GsConfig cfg;
   cfg.fft = o.fft;
+  cfg.pupil_amplitude = o.pupamp;
+  cfg.amplitude_relax = o.relax;
+  cfg.validate();
+  std::string variants;
+  if (o.pupamp) variants += ",pupamp";
+  if (o.relax != 1.0) variants += ",relax=" + format_g(o.relax);
   std::printf("| order | engine | mean loops | not converged in %d | WFE mean / median (nm) | failed unwraps | C model clocks per frame (mean) |\n",
               cfg.max_iter);
   std::printf("|---|---|---|---|---|---|---|\n");
@@ -120,8 +133,8 @@ int run(const Options& o) {
         std::fprintf(stderr, "order %s: %ld saturations, %ld detector clamps\n", os.c_str(), fo.saturations,
                      fo.detector_saturations);
     }
-    d.print(os, "double");
-    f.print(os, "fixed (C model)");
+    d.print(os + variants, "double");
+    f.print(os + variants, "fixed (C model)");
     std::fflush(stdout);
   }
   return 0;

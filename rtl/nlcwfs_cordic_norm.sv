@@ -12,7 +12,9 @@
 //            the bit above W + G; the micro-rotations need one more
 //            (fixedpoint/cordic.hpp: the length stays below 2^(W+1+G)).
 // The model tests zero before shifting; a zero pair shifted stays zero, so
-// stage 2 tests the shifted pair. Datapath registers, no reset.
+// stage 2 tests the shifted pair. shift_o and zero_o come with x_o: the
+// relaxed amplitude (nlcwfs_tail, VariantUnits) undoes the shift on the
+// vectoring magnitude. Datapath registers, no reset.
 module nlcwfs_cordic_norm #(
   parameter int unsigned W = 18,
   parameter int unsigned G = 4
@@ -22,7 +24,9 @@ module nlcwfs_cordic_norm #(
   input  logic [W-1:0]     y_i,
   output logic [W+G+1:0]   x_o,
   output logic [W+G+1:0]   y_o,
-  output logic             flip_o
+  output logic             flip_o,
+  output logic [$clog2(W)-1:0] shift_o,
+  output logic             zero_o
 );
   localparam int unsigned Wv = W + G + 2;
   localparam int unsigned SW = $clog2(W);  // shift count 0 .. W - 1
@@ -42,9 +46,11 @@ module nlcwfs_cordic_norm #(
   end
 
   logic [W-1:0] xn_q, yn_q;
+  logic [SW-1:0] s_q;
   always_ff @(posedge clk_i) begin
     xn_q <= x_i << s;
     yn_q <= y_i << s;
+    s_q  <= s;
   end
 
   // ------------------------------------------ stage 2: guard bits, flip ----
@@ -59,5 +65,7 @@ module nlcwfs_cordic_norm #(
     x_o    <= flip ? -xg : xg;
     y_o    <= flip ? -yg : yg;
     flip_o <= flip;
+    shift_o <= s_q;
+    zero_o <= zero;
   end
 endmodule

@@ -25,6 +25,7 @@ module nlcwfs_lane #(
   parameter int unsigned AngleGuard   = 4,
   parameter int unsigned MulLatency   = 3,
   parameter int unsigned MaxSteps     = 9,
+  parameter bit          VariantUnits = 1'b0,  // the tail's GS variant units (nlcwfs_tail)
   parameter logic [31:0] FwdGrow      = 32'hffff_ffff,
   parameter logic [31:0] InvGrow      = 32'h0,
   parameter              TwiddleFile  = "",
@@ -38,6 +39,10 @@ module nlcwfs_lane #(
   input  logic [1:0]                        mode_i,
   input  logic [Log2N:0]                    crop_lo_i,
   input  logic [Log2N:0]                    crop_hi_i,
+  input  logic                              pupamp_i,     // GS variants, held for a frame (nlcwfs_tail)
+  input  logic [16:0]                       relax_i,
+  input  logic [AmpW-1:0]                   a0g_i,
+  input  logic [16:0]                       inv_gain2_i,
   // from the reader
   input  logic                              x_valid_i,
   input  logic [DataW-1:0]                  x_re_i,
@@ -167,6 +172,7 @@ module nlcwfs_lane #(
     .CordicGuard(CordicGuard),
     .AngleW     (AngleW),
     .AngleGuard (AngleGuard),
+    .VariantUnits(VariantUnits),
     .CordicFile (CordicFile)
   ) u_tail (
     .clk_i        (clk_i),
@@ -175,6 +181,10 @@ module nlcwfs_lane #(
     .mode_i       (mode_i),
     .crop_lo_i    (crop_lo_i),
     .crop_hi_i    (crop_hi_i),
+    .pupamp_i     (pupamp_i),
+    .relax_i      (relax_i),
+    .a0g_i        (a0g_i),
+    .inv_gain2_i  (inv_gain2_i),
     .valid_i      (inv_valid),
     .x_re_i       (inv_re),
     .x_im_i       (inv_im),

@@ -354,6 +354,12 @@ module nlcwfs_top #(
     .mode_i       (pass_mode),
     .crop_lo_i    (crop_lo),
     .crop_hi_i    (crop_hi),
+    // The top is built without the GS variant units (the lane's default):
+    // their inputs are ignored, docs/architecture.md section 8.
+    .pupamp_i     (1'b0),
+    .relax_i      (17'h10000),
+    .a0g_i        ('0),
+    .inv_gain2_i  ('0),
     .x_valid_i    (tok_q),
     .x_re_i       (x_re),
     .x_im_i       (x_im),

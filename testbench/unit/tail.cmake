@@ -1,6 +1,7 @@
 # The tail and load units of rtl/ against the C model, bit for bit:
-#   tb_tail      nlcwfs_tail (CORDIC vectoring / rotation / angle, metric)
-#                against PassEngine::tail() (hls/pass.hpp)
+#   tb_tail      nlcwfs_tail (CORDIC vectoring / rotation / angle, metric;
+#                with and without the GS variant units) against
+#                hls::tail_unit (hls/tail.hpp)
 #   tb_sqrt_amp  nlcwfs_sqrt_amp against fx::fixed_sqrt_gain (every word)
 #   tb_a0        nlcwfs_a0 against the a0 lines of hls/reconstruct.hpp
 # The tail's angle ROM loads a generated <cfg>_cordic.mem ($readmemh, path
@@ -26,6 +27,9 @@ add_custom_target(tb_tail_tables DEPENDS ${NLCWFS_TB_CORDIC12})
 nlcwfs_rtl_library(tb_tail_models)
 nlcwfs_rtl_model(tb_tail_models PREFIX Vtail_d18_i16 TOP nlcwfs_tail
                  PARAMS "-GCordicFile=\"${NLCWFS_TB_CORDIC16}\"")
+# The default set with the GS variant units (hls::VariantParams<128>).
+nlcwfs_rtl_model(tb_tail_models PREFIX Vtail_v_d18_i16 TOP nlcwfs_tail
+                 PARAMS "-GVariantUnits=1'b1" "-GCordicFile=\"${NLCWFS_TB_CORDIC16}\"")
 nlcwfs_rtl_model(tb_tail_models PREFIX Vtail_d10_i12 TOP nlcwfs_tail
                  PARAMS -GLog2N=5 -GDataW=10 -GAmpW=9 -GCordicIters=12 "-GCordicFile=\"${NLCWFS_TB_CORDIC12}\"")
 nlcwfs_rtl_bench(tb_tail tb_tail_models LABEL rtl SOURCES ${CMAKE_CURRENT_LIST_DIR}/tb_tail.cpp

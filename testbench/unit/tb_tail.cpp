@@ -22,6 +22,10 @@
 // (re, im) pair in replace and support mode. Coverage counters (a replica of
 // the rotation's and angle's last rounding, for counting only) make sure
 // rounding ties, saturations, flips and zero inputs were exercised.
+// The GS variant units (VariantUnits = 1, hls::VariantParams<128>): replace
+// passes at several relaxations r (the relaxed amplitude, hls/relax.hpp),
+// support passes with the pupil-amplitude reset, and a mode sequence, with
+// the same checks; the variant inputs are junk for the plain model (ignored).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,6 +39,7 @@
 
 #include "Vtail_d10_i12.h"
 #include "Vtail_d18_i16.h"
+#include "Vtail_v_d18_i16.h"
 #include "fixedpoint/complex.hpp"
 #include "fixedpoint/cordic.hpp"
 #include "hls/params.hpp"
@@ -66,6 +71,9 @@ struct Golden {
   std::vector<std::uint8_t> pupil;
   std::vector<Angle> phase;
   int crop_lo = 0, crop_hi = 0;
+  bool pupil_amplitude = false;
+  std::uint32_t relax = nlcwfs::hls::KernelConfig::kRelaxOne;
+  Amp a0_gain = Amp(0);
 
   // re, im: the IFFT output's raw bits; a = row N + col.
   DataC tail(std::int64_t re, std::int64_t im, int a, Mode mode, nlcwfs::SaturationCounter* sat, std::uint64_t& acc) {
@@ -78,6 +86,9 @@ struct Golden {
     c.amp = amp.data();
     c.pupil = pupil.data();
     c.phase = phase.data();
+    c.pupil_amplitude = pupil_amplitude;
+    c.relax = relax;
+    c.a0_gain = a0_gain;
     const fx::complex<InvOut> x(nlcwfs::from_raw<InvOut>(re), nlcwfs::from_raw<InvOut>(im));
     return nlcwfs::hls::tail_unit<P>(x, a >> kNu, a & (kN - 1), c, *sat, acc);
   }
@@ -144,7 +155,7 @@ class TailBench {
   static constexpr std::uint32_t kMaskW = (1u << kW) - 1;
   static constexpr std::uint32_t kMaskA = (1u << P::Wa) - 1;
   static constexpr int kAngleBits = P::kAngleBits;
-  static_assert(kLatency == 2 * P::kCordicIters + 4, "the tail's latency is kTailLatency + 1");
+  static_assert(kLatency == P::kTailLatency + 1, "the tail's latency is kTailLatency + 1");
 
   explicit TailBench(std::uint32_t seed) : m_(&ctx_), rng_(seed) {
     amp_raw_.assign(kPix, 0);
@@ -155,6 +166,15 @@ class TailBench {
     gold_.phase.assign(kPix, typename P::Angle());
     m_.clk_i = 0;
     m_.rst_ni = 0;
+    m_.inv_gain2_i = static_cast<std::uint32_t>(nlcwfs::hls::inv_gain2_raw<P>());
+    if (P::kVariantUnits) {
+      set_variants(false, nlcwfs::hls::KernelConfig::kRelaxOne, 0);
+    } else {  // junk: the plain tail ignores them
+      m_.pupamp_i = 1;
+      m_.relax_i = 0x1d3c7;
+      m_.a0g_i = 0x0abcd;
+      m_.inv_gain2_i = 0x15555;
+    }
     idle_inputs();
     m_.eval();
     for (int i = 0; i < 3; ++i) clock();
@@ -168,6 +188,15 @@ class TailBench {
     gold_.amp[a] = nlcwfs::from_raw<typename P::Amp>(raw & kMaskA);
   }
   void set_pupil(int a, bool on) { pupil_[a] = gold_.pupil[a] = on ? 1 : 0; }
+  // The GS variants' per-frame inputs (held for a pass; ignored without the units).
+  void set_variants(bool pupamp, std::uint32_t relax, std::uint32_t a0g_raw) {
+    gold_.pupil_amplitude = pupamp;
+    gold_.relax = relax;
+    gold_.a0_gain = nlcwfs::from_raw<typename P::Amp>(a0g_raw & kMaskA);
+    m_.pupamp_i = pupamp;
+    m_.relax_i = relax;
+    m_.a0g_i = a0g_raw & kMaskA;
+  }
   void set_phase(int a, std::uint32_t raw) {
     phase_rtl_[a] = raw & 0xffffu;
     gold_.phase[a] = nlcwfs::from_raw<typename P::Angle>(raw & 0xffffu);
@@ -469,6 +498,8 @@ using PDefault = nlcwfs::hls::Params<128>;
 using BenchDefault = TailBench<PDefault, Vtail_d18_i16, 36>;
 using PNarrow = nlcwfs::hls::Params<32, 10, 10, 12>;
 using BenchNarrow = TailBench<PNarrow, Vtail_d10_i12, 28>;
+using PVariant = nlcwfs::hls::VariantParams<128>;
+using BenchVariant = TailBench<PVariant, Vtail_v_d18_i16, 44>;
 
 TEST(RtlTail, DefaultPlainPass) {
   BenchDefault b(1);
@@ -582,6 +613,66 @@ TEST(RtlTail, NarrowPassesWithGaps) {
   b.clear();
   ASSERT_TRUE(b.pass(Mode::support, 8, 24, samples<PNarrow>(addresses<PNarrow>(1, rng), rng), 0.3, cov));
   report("NarrowPassesWithGaps", cov);
+}
+
+// ------------------------------------------------ GS variant units ----
+TEST(RtlTail, VariantRelaxedReplacePasses) {
+  BenchVariant b(21);
+  std::mt19937_64 rng(31);
+  b.randomise_memories();
+  for (int a = 0; a < 225; ++a) b.set_amp(a, a % 3 == 0 ? 0x1ffffu : (a % 3 == 1 ? 0u : 0x9b74u));
+  Coverage cov;
+  // r = 1.3 (the design value), 1 (the plain projection), 0.5, and the
+  // largest word (r just below 2: clamps and saturations of R).
+  const std::uint32_t words[] = {85197u, 65536u, 32768u, 131071u};
+  int k = 0;
+  for (std::uint32_t r : words) {
+    b.set_variants(k % 2 == 0, r, static_cast<std::uint32_t>(rng()));  // pupamp must not matter here
+    ASSERT_TRUE(b.pass(Mode::replace, k == 1 ? 32 : 0, k == 1 ? 96 : 128,
+                       samples<PVariant>(addresses<PVariant>(k % 3, rng), rng), 0.1 * k, cov))
+        << "relax word " << r;
+    ++k;
+  }
+  EXPECT_GT(cov.sat_events, 100);
+  EXPECT_GT(cov.zero_in, 0);
+  EXPECT_GT(cov.outside, 1000);
+  report("VariantRelaxedReplacePasses", cov);
+}
+
+TEST(RtlTail, VariantPupilAmplitudeSupportPasses) {
+  BenchVariant b(22);
+  std::mt19937_64 rng(32);
+  b.randomise_memories();
+  Coverage cov;
+  b.clear();
+  b.set_variants(true, 85197u, 0x09b74u);  // a0 / K_n of a typical frame
+  ASSERT_TRUE(b.pass(Mode::support, 0, 128, samples<PVariant>(addresses<PVariant>(0, rng), rng), 0.1, cov));
+  EXPECT_GT(b.metric(), 0u);
+  b.set_variants(true, 65536u, 0x1ffffu);  // full scale: the rotation saturates
+  ASSERT_TRUE(b.pass(Mode::support, 0, 128, samples<PVariant>(addresses<PVariant>(1, rng), rng), 0.0, cov));
+  b.clear();
+  b.set_variants(false, 85197u, 0x09b74u);  // reset off: u through, as the plain tail
+  ASSERT_TRUE(b.pass(Mode::support, 0, 128, samples<PVariant>(addresses<PVariant>(2, rng), rng), 0.2, cov));
+  EXPECT_GT(cov.sat_events, 100);
+  EXPECT_GT(cov.off_pupil, 1000);
+  report("VariantPupilAmplitudeSupportPasses", cov);
+}
+
+TEST(RtlTail, VariantModeSequence) {
+  BenchVariant b(23);
+  std::mt19937_64 rng(33);
+  b.randomise_memories();
+  b.set_variants(true, 85197u, 0x09b74u);
+  Coverage cov;
+  const Mode seq[] = {Mode::plain, Mode::replace, Mode::plain, Mode::support, Mode::replace, Mode::support};
+  int k = 0;
+  for (Mode m : seq) {
+    if (m == Mode::support) b.clear();
+    ASSERT_TRUE(b.pass(m, 40, 88, samples<PVariant>(addresses<PVariant>(k % 3, rng), rng), 0.05 * k, cov))
+        << "pass " << k;
+    ++k;
+  }
+  report("VariantModeSequence", cov);
 }
 
 }  // namespace
