@@ -13,7 +13,9 @@
 //
 //   build/bench/bench_hls_plane_order [--config paper|default] [--oversample K]
 //       [--screens S] [--seed SEED] [--fft kiss|fftw] [--order 0123]...
-//       [--pupamp on|off] [--relax R]
+//       [--pupamp on|off] [--relax R] [--outliers on|off]
+// --outliers on lists on stderr every screen where the fixed WFE exceeds the
+// double one by more than max(0.5 nm, 5%), with both loop counts.
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -37,6 +39,7 @@ struct Options {
   std::vector<std::string> orders;
   bool pupamp = false;
   double relax = 1.0;
+  bool outliers = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -53,6 +56,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--order") o.orders.push_back(v);
     else if (a == "--pupamp" && (v == "on" || v == "off")) o.pupamp = v == "on";
     else if (a == "--relax") o.relax = std::stod(v);
+    else if (a == "--outliers" && (v == "on" || v == "off")) o.outliers = v == "on";
     else throw std::invalid_argument(a + " " + v + ": unknown option");
   }
   if (o.screens < 1) throw std::invalid_argument("screens = " + std::to_string(o.screens) + ": must be >= 1");
@@ -121,13 +125,22 @@ int run(const Options& o) {
     for (std::size_t i = 0; i < k.size(); ++i) s.planes[i] = setup.planes[std::size_t(k[i])];
     const GsReconstructor gs(s, cfg);
     Tally d, f;
+    std::uint64_t seed = o.seed;
     for (const Measurement& m : screens) {
       std::vector<Image> frames;
       for (int i : k) frames.push_back(m.intensities[std::size_t(i)]);
       const GsResult rd = gs.run(frames);
-      d.add(score_reconstruction(s, rd, m), rd.iterations, rd.converged);
+      const Score sd = score_reconstruction(s, rd, m);
+      d.add(sd, rd.iterations, rd.converged);
       const hls::FixedOutcome fo = hls::reconstruct_fixed(s, cfg, frames);
-      f.add(score_reconstruction(s, hls::as_gs_result(fo), m), fo.iterations, fo.converged);
+      const Score sf = score_reconstruction(s, hls::as_gs_result(fo), m);
+      f.add(sf, fo.iterations, fo.converged);
+      if (o.outliers && sf.rms_wfe_nm > sd.rms_wfe_nm + std::max(0.5, 0.05 * sd.rms_wfe_nm))
+        std::fprintf(stderr, "order %s seed %llu: double %.2f nm in %d loops%s, fixed %.2f nm in %d loops%s\n",
+                     os.c_str(), static_cast<unsigned long long>(seed), sd.rms_wfe_nm, rd.iterations,
+                     rd.converged ? "" : " (not converged)", sf.rms_wfe_nm, fo.iterations,
+                     fo.converged ? "" : " (not converged)");
+      ++seed;
       f.cycles += double(fo.cycles);
       if (fo.saturations > 0 || fo.detector_saturations > 0)
         std::fprintf(stderr, "order %s: %ld saturations, %ld detector clamps\n", os.c_str(), fo.saturations,

@@ -51,4 +51,9 @@ constexpr std::int64_t cordic_inv_gain_raw(int n, int frac_bits) {
   return cmath::round_to_int(cmath::pow2(frac_bits) / cordic_gain(n));
 }
 
+// round(2^F / K_n^2): the relaxed replacement's 1/K_n^2 word (hls/relax.hpp).
+constexpr std::int64_t cordic_inv_gain2_raw(int n, int frac_bits) {
+  return cmath::round_to_int(cmath::pow2(frac_bits) / (cordic_gain(n) * cordic_gain(n)));
+}
+
 }}  // namespace nlcwfs::fx

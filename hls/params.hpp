@@ -79,6 +79,10 @@ constexpr int popcount_low(std::uint32_t mask, int bits) {
   return c;
 }
 
+// Fraction bits of the 1/K_n^2 word of the relaxed replacement (Params::
+// InvGain2, hls/relax.hpp; the generator writes it for the RTL).
+constexpr int kInvGain2Frac = 18;
+
 // Sentinel for "every stage grows" (the mask then has log2(N) ones).
 constexpr std::uint32_t kAllStages = 0xffffffffu;
 

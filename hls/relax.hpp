@@ -29,11 +29,11 @@
 namespace nlcwfs {
 namespace hls {
 
-// round(2^18 / K_n^2) for the CORDIC depth of P.
+// round(2^18 / K_n^2) for the CORDIC depth of P (the generator writes the
+// same word into <cfg>_cordic.mem for the RTL).
 template <class P>
 constexpr std::int64_t inv_gain2_raw() {
-  return fx::cmath::round_to_int(fx::cmath::pow2(18) / (fx::cordic_gain(P::kCordicIters) *
-                                                        fx::cordic_gain(P::kCordicIters)));
+  return fx::cordic_inv_gain2_raw(P::kCordicIters, kInvGain2Frac);
 }
 
 template <class P>
@@ -44,7 +44,7 @@ typename P::Amp relaxed_amplitude(const fx::CordicMagnitude<typename P::Data>& m
   using MagAmp = typename P::MagAmp;
   constexpr int kMagW = fixed_traits<fx::CordicMagnitude<Data>>::width;
   constexpr int kMagI = fixed_traits<fx::CordicMagnitude<Data>>::iwidth;
-  static_assert(fixed_traits<typename P::InvGain2>::width - fixed_traits<typename P::InvGain2>::iwidth == 18,
+  static_assert(fixed_traits<typename P::InvGain2>::width - fixed_traits<typename P::InvGain2>::iwidth == kInvGain2Frac,
                 "relaxed_amplitude: the 1/K_n^2 word has 18 fraction bits");
   // m >= 0 (a vectoring magnitude): its bits read as unsigned are m.
   using MagU = unsigned_fixed_like<Data, kMagW - 1, kMagI - 1>;

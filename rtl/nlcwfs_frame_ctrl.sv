@@ -4,7 +4,8 @@
 //
 //   IDLE    waits for start_i. The configuration is checked (KernelConfig::
 //           check: planes 1..MaxPlanes, max_iter 1..255, 0 <= crop_lo <
-//           crop_hi <= N, n_pupil 1..N^2, inv_npupil > 0); a bad one ends the
+//           crop_hi <= N, n_pupil 1..N^2, inv_npupil > 0, relax 1..2^17-1,
+//           no variant without VariantUnits); a bad one ends the
 //           frame with only the bad_config bit, reading no word. A good one
 //           is latched (the registers may change during the frame).
 //   LOAD    the load unit runs (rtl/nlcwfs_load.sv); in the cycle of the last
@@ -28,7 +29,8 @@
 // the frame (first LOAD cycle to the last UNLOAD cycle).
 module nlcwfs_frame_ctrl #(
   parameter int unsigned Log2N     = 7,
-  parameter int unsigned MaxPlanes = 8
+  parameter int unsigned MaxPlanes = 8,
+  parameter bit          VariantUnits = 1'b0  // the GS variant units (nlcwfs_tail, nlcwfs_a0_gain)
 ) (
   input  logic                           clk_i,
   input  logic                           rst_ni,
@@ -41,11 +43,15 @@ module nlcwfs_frame_ctrl #(
   input  logic [31:0]                    n_pupil_i,
   input  logic [63:0]                    tol_sq_n_i,
   input  logic [63:0]                    inv_npupil_i,
+  input  logic [31:0]                    variants_i,     // bit 0: pupil-amplitude reset
+  input  logic [31:0]                    relax_i,        // Q1.16
   // the latched configuration, for the units
   output logic [$clog2(MaxPlanes+1)-1:0] planes_o,
   output logic [Log2N:0]                 crop_lo_o,
   output logic [Log2N:0]                 crop_hi_o,
   output logic [40:0]                    inv_npupil_o,
+  output logic                           pupamp_o,
+  output logic [16:0]                    relax_o,
   // units
   output logic                           frame_start_o,  // the accepted start: clear the counters, the sum
   output logic                           load_active_o,
@@ -102,7 +108,10 @@ module nlcwfs_frame_ctrl #(
   assign config_ok = planes_i >= 32'd1 && planes_i <= 32'(MaxPlanes) && max_iter_i >= 32'd1 &&
                      max_iter_i <= 32'd255 && crop_lo_i < crop_hi_i && crop_hi_i <= 32'(N) &&
                      n_pupil_i >= 32'd1 && n_pupil_i <= 32'(N * N) && inv_npupil_i != '0 &&
-                     inv_npupil_i[63:41] == '0;
+                     inv_npupil_i[63:41] == '0 && relax_i != '0 && relax_i <= 32'h1_ffff &&
+                     (VariantUnits || (!variants_i[0] && relax_i == 32'h1_0000));
+  logic unused_variant_bits;
+  assign unused_variant_bits = ^variants_i[31:1];
 
   // ---- latched configuration ----
   logic [7:0]  max_iter_q;
@@ -115,6 +124,8 @@ module nlcwfs_frame_ctrl #(
       crop_hi_o    <= '0;
       tol_q        <= '0;
       inv_npupil_o <= '0;
+      pupamp_o     <= 1'b0;
+      relax_o      <= 17'h1_0000;
     end else if (state_q == StIdle && start_i && config_ok) begin
       planes_o     <= planes_i[SW-1:0];
       max_iter_q   <= max_iter_i[7:0];
@@ -122,6 +133,8 @@ module nlcwfs_frame_ctrl #(
       crop_hi_o    <= crop_hi_i[Log2N:0];
       tol_q        <= tol_sq_n_i;
       inv_npupil_o <= inv_npupil_i[40:0];
+      pupamp_o     <= variants_i[0];
+      relax_o      <= relax_i[16:0];
     end
   end
 

@@ -11,6 +11,8 @@
 //   0x08/09 RW INV_NPUPIL (low, high; 41 bits, 40 fraction bits)
 //   0x0A/0B R  STATUS (low, high) of the last frame (hls/params.hpp Status)
 //   0x0C/0D R  METRIC of the last loop (low, high)
+//   0x0E RW VARIANTS   bit 0: pupil-amplitude reset (GS variant units only)
+//   0x0F RW RELAX      the relaxation r, Q1.16 (reset 0x10000: r = 1)
 //   0x10 R  CYC_LOAD   0x11 R CYC_PASS_LAST   0x12 R CYC_PASS_MIN
 //   0x13 R  CYC_PASS_MAX   0x14 R CYC_ITER_LAST   0x15 R CYC_UNLOAD
 //   0x16/17 R CYC_FRAME (low, high)   0x18 R PASSES
@@ -41,6 +43,8 @@ module nlcwfs_regs #(
   output logic [31:0]                       n_pupil_o,
   output logic [63:0]                       tol_sq_n_o,
   output logic [63:0]                       inv_npupil_o,
+  output logic [31:0]                       variants_o,
+  output logic [31:0]                       relax_o,
   // from the frame control
   input  logic                              busy_i,
   input  logic                              done_i,
@@ -87,6 +91,8 @@ module nlcwfs_regs #(
       n_pupil_o    <= '0;
       tol_sq_n_o   <= '0;
       inv_npupil_o <= '0;
+      variants_o   <= '0;
+      relax_o      <= 32'h0001_0000;
       tbl_addr_o   <= '0;
       tbl_re_q     <= '0;
       pupil_row_o  <= '0;
@@ -106,6 +112,8 @@ module nlcwfs_regs #(
           8'h07: tol_sq_n_o[63:32] <= wdata_i;
           8'h08: inv_npupil_o[31:0] <= wdata_i;
           8'h09: inv_npupil_o[63:32] <= wdata_i;
+          8'h0E: variants_o <= wdata_i;
+          8'h0F: relax_o <= wdata_i;
           8'h20: tbl_addr_o <= wdata_i[TW-1:0];
           8'h21: tbl_re_q <= wdata_i[CoefW-1:0];
           8'h22: tbl_addr_o <= tbl_addr_o + 1'b1;
@@ -141,6 +149,8 @@ module nlcwfs_regs #(
       8'h0B: rdata_o = status_q[63:32];
       8'h0C: rdata_o = metric_q[31:0];
       8'h0D: rdata_o = metric_q[63:32];
+      8'h0E: rdata_o = variants_o;
+      8'h0F: rdata_o = relax_o;
       8'h10: rdata_o = cyc_load_i;
       8'h11: rdata_o = cyc_pass_last_i;
       8'h12: rdata_o = cyc_pass_min_i;

@@ -24,6 +24,13 @@
 // (TwiddleFile, CordicFile; hls/gen/); the transfer table and the pupil mask
 // are RAMs written through the register block, with the generator's files as
 // optional initial contents (TransferFile, PupilFile).
+//
+// VariantUnits: the GS variant units of issue 9 (hls::Params::kVariantUnits):
+// the relaxed replacement and the pupil-amplitude reset in the tail
+// (rtl/nlcwfs_tail.sv, registers RELAX and VARIANTS), a0 / K_n after the
+// start amplitude (rtl/nlcwfs_a0_gain.sv). They add 8 cycles to every pass
+// and 19 to the load whether a frame uses them or not; without them a frame
+// that asks for a variant is a bad configuration.
 module nlcwfs_top #(
   parameter int unsigned Log2N        = 7,
   parameter int unsigned MaxPlanes    = 8,
@@ -36,6 +43,7 @@ module nlcwfs_top #(
   parameter int unsigned SqrtGuard    = 2,
   parameter int unsigned GainW        = 18,
   parameter int unsigned MulLatency   = 3,
+  parameter bit          VariantUnits = 1'b0,
   parameter logic [31:0] FwdGrow      = 32'hffff_ffff,
   parameter logic [31:0] InvGrow      = 32'h0,
   parameter              TwiddleFile  = "",
@@ -76,22 +84,26 @@ module nlcwfs_top #(
     $error("nlcwfs_top: Lanes = %0d: the loop is defined (hls/cycles.hpp) and built for one lane", Lanes);
   end
 
-  // ---- the 1/K_n gain word: the CORDIC file's last word ----
+  // ---- the 1/K_n and 1/K_n^2 words: the CORDIC file's last two ----
   logic [GainW-1:0] gain;
+  logic [16:0]      inv_gain2;
   if (CordicFile != "") begin : g_gain
-    logic [AngleW+AngleGuard-1:0] cordic_words [CordicIters+1];
+    logic [AngleW+AngleGuard-1:0] cordic_words [CordicIters+2];
     initial begin
       $readmemh(CordicFile, cordic_words);
     end
-    assign gain = cordic_words[CordicIters][GainW-1:0];
+    assign gain      = cordic_words[CordicIters][GainW-1:0];
+    assign inv_gain2 = cordic_words[CordicIters+1][16:0];
   end else begin : g_nogain
-    assign gain = '0;
+    assign gain      = '0;
+    assign inv_gain2 = '0;
   end
 
   // ---- register block and frame control ----
   logic        reg_start;
   logic [31:0] r_planes, r_max_iter, r_crop_lo, r_crop_hi, r_n_pupil;
   logic [63:0] r_tol, r_inv;
+  logic [31:0] r_variants, r_relax;
   logic        tbl_we, pupil_we;
   logic [SW+Log2N-1:0] tbl_addr;
   logic [2*CoefW-1:0]  tbl_wdata;
@@ -103,6 +115,8 @@ module nlcwfs_top #(
   logic [SW-1:0]   planes;
   logic [Log2N:0]  crop_lo, crop_hi;
   logic [40:0]     inv_npupil;
+  logic            pupamp;
+  logic [16:0]     relax;
   logic            frame_start, load_active, load_done, load_short, load_long, drain_active, drain_last;
   logic            a0_start, a0_done, pass_start, pass_columns, pass_from_init, pass_last, unload_active;
   logic            unload_done;
@@ -131,6 +145,8 @@ module nlcwfs_top #(
     .n_pupil_o      (r_n_pupil),
     .tol_sq_n_o     (r_tol),
     .inv_npupil_o   (r_inv),
+    .variants_o     (r_variants),
+    .relax_o        (r_relax),
     .busy_i         (busy_o),
     .done_i         (done_o),
     .status_i       (status_o),
@@ -153,8 +169,9 @@ module nlcwfs_top #(
   );
 
   nlcwfs_frame_ctrl #(
-    .Log2N    (Log2N),
-    .MaxPlanes(MaxPlanes)
+    .Log2N       (Log2N),
+    .MaxPlanes   (MaxPlanes),
+    .VariantUnits(VariantUnits)
   ) u_ctrl (
     .clk_i           (clk_i),
     .rst_ni          (rst_ni),
@@ -166,10 +183,14 @@ module nlcwfs_top #(
     .n_pupil_i       (r_n_pupil),
     .tol_sq_n_i      (r_tol),
     .inv_npupil_i    (r_inv),
+    .variants_i      (r_variants),
+    .relax_i         (r_relax),
     .planes_o        (planes),
     .crop_lo_o       (crop_lo),
     .crop_hi_o       (crop_hi),
     .inv_npupil_o    (inv_npupil),
+    .pupamp_o        (pupamp),
+    .relax_o         (relax),
     .frame_start_o   (frame_start),
     .load_active_o   (load_active),
     .load_done_i     (load_done),
@@ -178,7 +199,7 @@ module nlcwfs_top #(
     .drain_active_o  (drain_active),
     .drain_last_i    (drain_last),
     .a0_start_o      (a0_start),
-    .a0_done_i       (a0_done),
+    .a0_done_i       (a0_ready),
     .pass_start_o    (pass_start),
     .pass_columns_o  (pass_columns),
     .pass_step_o     (pass_step),
@@ -262,6 +283,32 @@ module nlcwfs_top #(
     .sat_cnt_o   (a0_sat)
   );
 
+  // a0 / K_n for the pupil-amplitude reset; the passes wait for it.
+  logic            a0_ready;  // the start amplitude (and a0 / K_n) is done
+  logic [AmpW-1:0] a0g;
+  logic            a0g_sat, a0g_done;
+  if (VariantUnits) begin : g_a0_gain
+    nlcwfs_a0_gain #(
+      .AmpW (AmpW),
+      .GainW(GainW)
+    ) u_a0_gain (
+      .clk_i  (clk_i),
+      .rst_ni (rst_ni),
+      .start_i(a0_done),
+      .a0_i   (a0),
+      .gain_i (gain),
+      .done_o (a0g_done),
+      .a0g_o  (a0g),
+      .sat_o  (a0g_sat)
+    );
+    assign a0_ready = a0g_done;
+  end else begin : g_no_a0_gain
+    assign a0g      = '0;
+    assign a0g_sat  = 1'b0;
+    assign a0g_done = 1'b0;
+    assign a0_ready = a0_done;
+  end
+
   // ---- pass sequencer ----
   logic                        rd_valid, rd_pixel, tail_step, y_valid;
   logic [Lanes*Log2N-1:0]      rd_row, rd_col, tail_row, tail_col, wr_row, wr_col;
@@ -341,6 +388,7 @@ module nlcwfs_top #(
     .AngleGuard  (AngleGuard),
     .MulLatency  (MulLatency),
     .MaxSteps    (MaxSteps),
+    .VariantUnits(VariantUnits),
     .FwdGrow     (FwdGrow),
     .InvGrow     (InvGrow),
     .TwiddleFile (TwiddleFile),
@@ -354,12 +402,10 @@ module nlcwfs_top #(
     .mode_i       (pass_mode),
     .crop_lo_i    (crop_lo),
     .crop_hi_i    (crop_hi),
-    // The top is built without the GS variant units (the lane's default):
-    // their inputs are ignored, docs/architecture.md section 8.
-    .pupamp_i     (1'b0),
-    .relax_i      (17'h10000),
-    .a0g_i        ('0),
-    .inv_gain2_i  ('0),
+    .pupamp_i     (pupamp),
+    .relax_i      (relax),
+    .a0g_i        (a0g),
+    .inv_gain2_i  (inv_gain2),
     .x_valid_i    (tok_q),
     .x_re_i       (x_re),
     .x_im_i       (x_im),
@@ -459,7 +505,7 @@ module nlcwfs_top #(
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
     .clear_i (frame_start),
-    .inc_i   (IncW'(lane_sat) + IncW'(load_sat) + (a0_done ? IncW'(a0_sat) : '0)),
+    .inc_i   (IncW'(lane_sat) + IncW'(load_sat) + (a0_done ? IncW'(a0_sat) : '0) + IncW'({a0g_done & a0g_sat})),
     .count_o (sat_count),
     .sticky_o(sat_sticky)
   );

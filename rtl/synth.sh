@@ -2,13 +2,17 @@
 # Area of the RTL with yosys: synth_xilinx -family xcup (UltraScale+) on the
 # top (nlcwfs_top) or on one module, at grid size N and L lanes.
 #
-#   bash rtl/synth.sh [--n N] [--lanes L] [--module NAME] [--build DIR] [--keep DIR]
+#   bash rtl/synth.sh [--n N] [--lanes L] [--variants on|off] [--module NAME] [--build DIR] [--keep DIR]
+#
+# --variants on builds the GS variant units (VariantUnits = 1: the relaxed
+# replacement and the pupil-amplitude reset, docs/architecture.md section 5);
+# the default is off, the plain loop.
 #
 # The ROMs load the table generator's files from DIR/hls/generated (DIR: the
 # CMake build, default build/; the generator target is built when the files
 # are missing). The full yosys log goes to stderr's tail on failure and to
 # --keep DIR/yosys.log if asked. The last line on stdout is one JSON object:
-#   {"module": ..., "n": ..., "lanes": ..., "dsp": ..., "bram36": ..., "lut": ..., "ff": ...}
+#   {"module": ..., "n": ..., "lanes": ..., "variants": ..., "dsp": ..., "bram36": ..., "lut": ..., "ff": ...}
 # bram36 counts a RAMB18E2 as half a RAMB36E2; lut counts logic LUTs plus LUTs
 # used as RAM and shift registers; ff counts every flip-flop primitive.
 set -euo pipefail
@@ -16,11 +20,12 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 n=128
 lanes=1
+variants=off
 module=nlcwfs_top
 build=${NLCWFS_BUILD_DIR:-$root/build}
 keep=""
 
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 die() {
   echo "synth.sh: $*" >&2
   exit 2
@@ -30,17 +35,22 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --n) n=${2:-}; shift 2 ;;
     --lanes) lanes=${2:-}; shift 2 ;;
+    --variants) variants=${2:-}; shift 2 ;;
     --module) module=${2:-}; shift 2 ;;
     --build) build=${2:-}; shift 2 ;;
     --keep) keep=${2:-}; shift 2 ;;
     -h|--help) usage; exit 0 ;;
-    *) die "unknown argument '$1'; allowed: --n N, --lanes L, --module NAME, --build DIR, --keep DIR" ;;
+    *) die "unknown argument '$1'; allowed: --n N, --lanes L, --variants on|off, --module NAME, --build DIR, --keep DIR" ;;
   esac
 done
 
 case "$n" in
   32) log2n=5 ;; 64) log2n=6 ;; 128) log2n=7 ;; 256) log2n=8 ;; 512) log2n=9 ;;
   *) die "--n $n: allowed 32, 64, 128, 256, 512" ;;
+esac
+case "$variants" in
+  on|off) ;;
+  *) die "--variants $variants: allowed on, off" ;;
 esac
 case "$lanes" in
   1|2|4|8|16) ;;
@@ -63,6 +73,10 @@ params=""
 has() { grep -Eq "parameter[^;]*\\b$1\\b" "$src"; }
 has Log2N && params="$params -set Log2N $log2n"
 has Lanes && params="$params -set Lanes $lanes"
+if [ "$variants" = on ]; then
+  has VariantUnits || die "--variants on: $module has no VariantUnits parameter"
+  params="$params -set VariantUnits 1"
+fi
 has TwiddleFile && params="$params -set TwiddleFile \"$twiddle\""
 has CordicFile && params="$params -set CordicFile \"$cordic\""
 
@@ -97,6 +111,6 @@ lut=$(count '^(LUT[1-6]|RAM[0-9]+[MSX]|RAM[0-9]+X[0-9]+[DS]|SRL16E|SRLC32E)$')
 ff=$(count '^(FDRE|FDSE|FDCE|FDPE)$')
 bram36=$(awk -v a="$ramb36" -v b="$ramb18" 'BEGIN { printf "%g", a + b / 2 }')
 
-echo "synth.sh: $module at N = $n, lanes = $lanes: $dsp DSP48E2, $ramb36 RAMB36E2 + $ramb18 RAMB18E2, $lut LUT, $ff FF (yosys $secs s)" >&2
-printf '{"module": "%s", "n": %d, "lanes": %d, "dsp": %d, "bram36": %s, "lut": %d, "ff": %d}\n' \
-  "$module" "$n" "$lanes" "$dsp" "$bram36" "$lut" "$ff"
+echo "synth.sh: $module at N = $n, lanes = $lanes, variants $variants: $dsp DSP48E2, $ramb36 RAMB36E2 + $ramb18 RAMB18E2, $lut LUT, $ff FF (yosys $secs s)" >&2
+printf '{"module": "%s", "n": %d, "lanes": %d, "variants": "%s", "dsp": %d, "bram36": %s, "lut": %d, "ff": %d}\n' \
+  "$module" "$n" "$lanes" "$variants" "$dsp" "$bram36" "$lut" "$ff"

@@ -81,9 +81,11 @@ endfunction()
 # Sizes: 32 (the D/r0 = 4 design, CI's cosimulation) and 128 (the default
 # configuration and the paper's planes: nlcwfs cosim, the benchmark). The
 # twiddle ROMs load the generator's files of that size; the transfer table and
-# the pupil are written through the register block by the bench.
+# the pupil are written through the register block by the bench. Vtop32v is
+# the N = 32 top with the GS variant units (VariantUnits, hls::VariantParams;
+# the VARIANTS and RELAX registers).
 set(NLCWFS_HLS_GEN ${PROJECT_BINARY_DIR}/hls/generated)
-set(NLCWFS_RTL_TOPS "32:5:default_dr4" "128:7:default_dr8")
+set(NLCWFS_RTL_TOPS "32:5:default_dr4:0:" "128:7:default_dr8:0:" "32:5:default_dr4:1:v")
 nlcwfs_rtl_library(nlcwfs_rtl_tops)
 add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
 foreach(top ${NLCWFS_RTL_TOPS})
@@ -91,14 +93,20 @@ foreach(top ${NLCWFS_RTL_TOPS})
   list(GET parts 0 n)
   list(GET parts 1 log2n)
   list(GET parts 2 cfg)
-  nlcwfs_rtl_model(nlcwfs_rtl_tops PREFIX Vtop${n} TOP nlcwfs_top TRACE
-                   PARAMS -GLog2N=${log2n} -GTwiddleFile=\"${NLCWFS_HLS_GEN}/${cfg}_twiddle.mem\"
+  list(GET parts 3 variants)
+  list(LENGTH parts len)
+  set(suffix "")
+  if(len GREATER 4)
+    list(GET parts 4 suffix)
+  endif()
+  nlcwfs_rtl_model(nlcwfs_rtl_tops PREFIX Vtop${n}${suffix} TOP nlcwfs_top TRACE
+                   PARAMS -GLog2N=${log2n} "-GVariantUnits=1'b${variants}" -GTwiddleFile=\"${NLCWFS_HLS_GEN}/${cfg}_twiddle.mem\"
                           -GCordicFile=\"${NLCWFS_HLS_GEN}/${cfg}_cordic.mem\")
 endforeach()
 find_package(ZLIB REQUIRED)  # FST waveforms
 target_link_libraries(nlcwfs_rtl_tops PUBLIC ZLIB::ZLIB)
 
-add_library(nlcwfs_cosim STATIC cosim/cosim.cpp cosim/rtl_n32.cpp cosim/rtl_n128.cpp)
+add_library(nlcwfs_cosim STATIC cosim/cosim.cpp cosim/rtl_n32.cpp cosim/rtl_n32v.cpp cosim/rtl_n128.cpp)
 target_include_directories(nlcwfs_cosim PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cosim)
 target_include_directories(nlcwfs_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_compile_definitions(nlcwfs_cosim PRIVATE VM_TRACE=1 VM_TRACE_FST=1)

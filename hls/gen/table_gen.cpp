@@ -108,6 +108,7 @@ TableWords generate_tables(const TableSpec& spec) {
   for (int i = 0; i < spec.cordic_iters; ++i) t.cordic_angles.push_back(fx::cordic_angle_raw(i, t.cordic_angle_frac));
   t.gain_bits = spec.gain_bits;
   t.cordic_inv_gain = fx::cordic_inv_gain_raw(spec.cordic_iters, spec.gain_bits);
+  t.cordic_inv_gain2 = fx::cordic_inv_gain2_raw(spec.cordic_iters, kInvGain2Frac);
 
   KernelConfig& c = t.config;
   c.planes = static_cast<int>(s.planes.size());
@@ -184,9 +185,10 @@ std::vector<std::string> write_mem_files(const TableWords& t, const std::string&
   {
     auto f = open_out(path("cordic"));
     f << "// " << name << ": atan(2^-i) in turns, " << t.cordic_angle_frac << " fraction bits (" << t.cordic_angles.size()
-      << " words), then 1/K with " << t.gain_bits << " fraction bits\n";
+      << " words), then 1/K with " << t.gain_bits << " and 1/K^2 with " << kInvGain2Frac << " fraction bits\n";
     for (std::int64_t a : t.cordic_angles) f << hex_word(a, t.cordic_angle_frac) << "\n";
     f << hex_word(t.cordic_inv_gain, t.gain_bits) << "\n";
+    f << hex_word(t.cordic_inv_gain2, kInvGain2Frac) << "\n";
   }
   {
     auto f = open_out(path("config"));

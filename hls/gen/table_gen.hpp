@@ -61,6 +61,7 @@ struct TableWords {
   std::vector<std::int64_t> cordic_angles;                          // cordic_iters words
   int cordic_angle_frac = 0;
   std::int64_t cordic_inv_gain = 0;
+  std::int64_t cordic_inv_gain2 = 0;  // 1/K^2, 18 fraction bits (hls/relax.hpp)
   int gain_bits = 0;
   KernelConfig config;
 };

@@ -25,6 +25,11 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
                                       const RtlOptions& opt) {
   if (t.coef_bits != 18 || t.cordic_angles.size() != 16)
     throw std::invalid_argument("cosim: the RTL is built at the default widths (coefficients 18 bits, CORDIC 16)");
+  if (opt.variant_units) {
+    if (t.n == 32) return run_rtl_n32v(t, frames, opt);
+    throw std::invalid_argument("cosim: no RTL model with the GS variant units for n = " + std::to_string(t.n) +
+                                "; built: 32");
+  }
   switch (t.n) {
     case 32: return run_rtl_n32(t, frames, opt);
     case 128: return run_rtl_n128(t, frames, opt);
@@ -46,10 +51,12 @@ RtlResult run_rtl(const hls::TableWords& t, const std::vector<std::uint16_t>& wo
   return run_rtl(t, f, opt);
 }
 
-ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words) {
+ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words, bool variant_units) {
   hls::FixedWidths w;
-  const hls::KernelInstance* inst = hls::find_instance(t.n, w);
-  if (!inst) throw std::invalid_argument("cosim: no C model instance for n = " + std::to_string(t.n));
+  const hls::KernelInstance* inst = hls::find_instance(t.n, w, variant_units);
+  if (!inst)
+    throw std::invalid_argument("cosim: no C model instance for n = " + std::to_string(t.n) +
+                                (variant_units ? " with the GS variant units" : ""));
   hls::KernelRun run;
   run.tables = &t;
   run.words = &words;

@@ -9,7 +9,8 @@
 //                       words streamed in (random TVALID gaps if asked), the
 //                       phase words taken (random TREADY gaps if asked)
 //   run_c_model(t, w)   the same frame through hls::reconstruct at the
-//                       default widths (the host's kernel instances)
+//                       default widths (the host's kernel instances); with
+//                       variant_units, hls::VariantParams (the Vtop32v top)
 //   compare(c, r)       bit-exactness: the first differing word, if any
 // Bad input (a short or long frame, start while busy, a bad configuration)
 // is driven through RtlFrame's fields; every run has a cycle budget and
@@ -37,6 +38,7 @@ struct RtlOptions {
   double stall_out = 0.0;  // probability that TREADY is low in a cycle
   std::uint64_t seed = 1;  // of the stall patterns
   std::string trace_fst;   // a waveform of the run, if set
+  bool variant_units = false;  // the top with the GS variant units (built at n = 32)
   // Called every 65536 cycles with (cycles so far, cycle budget).
   std::function<void(std::uint64_t, std::uint64_t)> progress;
 };
@@ -84,7 +86,8 @@ RtlResult run_rtl(const hls::TableWords& t, const std::vector<std::uint16_t>& wo
 // in between: what a frame leaves behind must not change the next).
 std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                       const RtlOptions& opt = {});
-ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words);
+ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words,
+                        bool variant_units = false);
 Comparison compare(const ModelResult& c, const RtlResult& r);
 
 }  // namespace cosim

@@ -28,7 +28,7 @@ namespace cosim {
 namespace reg {
 constexpr std::uint8_t kCtrl = 0x00, kPlanes = 0x01, kMaxIter = 0x02, kCropLo = 0x03, kCropHi = 0x04,
                        kNPupil = 0x05, kTolLo = 0x06, kTolHi = 0x07, kInvLo = 0x08, kInvHi = 0x09,
-                       kStatusLo = 0x0A, kStatusHi = 0x0B, kCycLoad = 0x10, kCycPassLast = 0x11,
+                       kStatusLo = 0x0A, kStatusHi = 0x0B, kVariants = 0x0E, kRelax = 0x0F, kCycLoad = 0x10, kCycPassLast = 0x11,
                        kCycPassMin = 0x12, kCycPassMax = 0x13, kCycIterLast = 0x14, kCycUnload = 0x15,
                        kCycFrameLo = 0x16, kCycFrameHi = 0x17, kPasses = 0x18, kId = 0x1F, kTblAddr = 0x20,
                        kTblRe = 0x21, kTblIm = 0x22, kPupilRow = 0x28, kPupilCommit = 0x29, kPupilWord = 0x30;
@@ -212,6 +212,8 @@ class RtlDriver {
     write_reg(reg::kTolHi, static_cast<std::uint32_t>(c.tol_sq_n >> 32));
     write_reg(reg::kInvLo, static_cast<std::uint32_t>(c.inv_npupil));
     write_reg(reg::kInvHi, static_cast<std::uint32_t>(c.inv_npupil >> 32));
+    write_reg(reg::kVariants, c.pupil_amplitude ? 1u : 0u);
+    write_reg(reg::kRelax, c.relax);
   }
 
   RtlOptions opt_;

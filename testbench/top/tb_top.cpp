@@ -30,7 +30,7 @@ std::uint64_t error_status(bool short_plane, bool long_plane, bool bad_config) {
 }
 
 void expect_bit_exact(const TopCase& c, const RtlOptions& opt, const char* what) {
-  const ModelResult m = run_c_model(c.tables, c.words);
+  const ModelResult m = run_c_model(c.tables, c.words, opt.variant_units);
   const RtlResult r = run_rtl(c.tables, c.words, opt);
   const Comparison cmp = compare(m, r);
   const hls::Status s = hls::Status::unpack(m.status);
@@ -46,6 +46,48 @@ TEST(RtlTop, BitExactOnScreens) {
   for (std::uint64_t seed : {1, 2, 3}) {
     const TopCase c = top_case(4.0, seed == 2 ? 1 : 4, seed);
     expect_bit_exact(c, RtlOptions(), ("screen seed " + std::to_string(seed)).c_str());
+  }
+}
+
+// The top with the GS variant units (Vtop32v) against hls::VariantParams:
+// the pupil-amplitude reset with relaxation 1.3 (the issue-9 pair), each
+// alone, an under-relaxation, both off; with stalls on one of them.
+TEST(RtlTop, BitExactWithGsVariants) {
+  struct V {
+    bool pupamp;
+    double relax;
+  };
+  const V vs[] = {{true, 1.3}, {true, 1.0}, {false, 1.3}, {false, 0.7}, {false, 1.0}};
+  std::uint64_t seed = 21;
+  RtlOptions opt;
+  opt.variant_units = true;
+  for (const V& v : vs) {
+    const TopCase c = top_case(4.0, seed % 2 ? 1 : 4, seed, 20, 1e-9, v.pupamp, v.relax);
+    expect_bit_exact(c, opt, ("pupamp " + std::to_string(int(v.pupamp)) + ", relax " + std::to_string(v.relax) +
+                              ", seed " + std::to_string(seed))
+                                 .c_str());
+    ++seed;
+  }
+  opt.stall_in = 0.3;
+  opt.stall_out = 0.4;
+  opt.seed = 12;
+  expect_bit_exact(top_case(4.0, 4, 26, 6, 1e-9, true, 1.3), opt, "pupamp, relax 1.3, random stalls");
+}
+
+// Without the units a frame that asks for a variant is a bad configuration,
+// in the RTL as in the C model (KernelConfig::check).
+TEST(RtlTop, VariantsWithoutTheUnitsAreABadConfiguration) {
+  for (int k = 0; k < 2; ++k) {
+    const TopCase c = top_case(4.0, 1, 27, 20, 1e-9, k == 0, k == 0 ? 1.0 : 1.3);
+    RtlFrame f;
+    f.words = c.words;
+    f.budget = 1000;
+    const RtlResult r = run_rtl(c.tables, f);
+    ASSERT_FALSE(r.hung);
+    EXPECT_EQ(r.status, error_status(false, false, true)) << (k == 0 ? "pupamp" : "relax 1.3");
+    EXPECT_EQ(c.tables.config.check_for<hls::DefaultParams<32>>(), hls::ConfigRule::no_variant_units);
+    EXPECT_EQ(c.tables.config.check_for<hls::VariantParams<32>>(), hls::ConfigRule::ok);
+    EXPECT_EQ(r.words_taken, 0u);
   }
 }
 
@@ -124,6 +166,15 @@ TEST(RtlTop, BadConfigurationStartsNoFrame) {
   EXPECT_EQ(r.status, error_status(false, false, true));
   EXPECT_EQ(r.words_taken, 0u);
   EXPECT_TRUE(r.phase.empty());
+  // A relax word outside 1..2^17-1, as the C model's check.
+  for (std::uint32_t bad : {0u, 1u << 17}) {
+    TopCase d = top_case(4.0, 1, 11);
+    d.tables.config.relax = bad;
+    const RtlResult rr = run_rtl(d.tables, f);
+    ASSERT_FALSE(rr.hung);
+    EXPECT_EQ(rr.status, error_status(false, false, true)) << "relax word " << bad;
+    EXPECT_EQ(d.tables.config.check_for<hls::DefaultParams<32>>(), hls::ConfigRule::relax) << "relax word " << bad;
+  }
 }
 
 // Frames back to back through one RTL instance: a frame that stopped on a

@@ -1,4 +1,5 @@
-// Cycle counts of the RTL loop (rtl/nlcwfs_top.sv, N = 32) with no stalls,
+// Cycle counts of the RTL loop (rtl/nlcwfs_top.sv, N = 32; and with the GS
+// variant units, Vtop32v against hls::VariantParams) with no stalls,
 // against the cycle model (hls/cycles.hpp) and the C model's own count, as
 // exact numbers: the load, every pass (min = max = last), the last loop, the
 // unload, the frame. Also the ratio to the lower bound 2 (P + 1) N^2 per
@@ -47,6 +48,45 @@ TEST(RtlCycles, EqualTheCycleModelAtN32) {
               static_cast<unsigned long long>(r.cycles.pass_last),
               static_cast<unsigned long long>(r.cycles.iteration_last), m.bound(),
               double(r.cycles.iteration_last) / m.bound(), static_cast<unsigned long long>(r.cycles.frame));
+}
+
+void variant_cycles_equal_the_model(bool variants_on) {
+  using P = hls::VariantParams<32>;
+  const test::TopCase c = test::top_case(4.0, 1, 3, 4, 0.0, variants_on, variants_on ? 1.3 : 1.0);  // 4 loops, tol 0
+  RtlOptions opt;
+  opt.variant_units = true;
+  const RtlResult r = run_rtl(c.tables, c.words, opt);
+  ASSERT_FALSE(r.hung);
+  const hls::CycleModel m = hls::CycleModel::of<P>(4);
+  // The numbers, by hand from the formula (hls/cycles.hpp):
+  //   pass = 1024 + 62 + 13 + 3 + 2*3*3 + 35 + 8 (relaxed amplitude) = 1163;
+  //   loop = 10 pass = 11630
+  //   load = 4*1024 + 23 + 41 + 18 + 19 (a0 / K_n) = 4197; unload = 1025
+  EXPECT_EQ(m.pass(), 1163);
+  EXPECT_EQ(m.load(), 4197);
+  EXPECT_EQ(r.cycles.pass_min, 1163u);
+  EXPECT_EQ(r.cycles.pass_max, 1163u);
+  EXPECT_EQ(r.cycles.pass_last, 1163u);
+  EXPECT_EQ(r.cycles.iteration_last, 11630u);
+  EXPECT_EQ(r.cycles.load, 4197u);
+  EXPECT_EQ(r.cycles.unload, 1025u);
+  EXPECT_EQ(r.cycles.passes, 40u);
+  EXPECT_EQ(r.cycles.frame, 4197u + 4 * 11630u + 1025u);
+  EXPECT_EQ(r.cycles.frame, static_cast<std::uint64_t>(m.frame(4)));
+  const ModelResult cm = run_c_model(c.tables, c.words, true);
+  EXPECT_EQ(cm.frame, r.cycles.frame) << "the C model counts the same clocks";
+  EXPECT_EQ(cm.load, r.cycles.load);
+  EXPECT_EQ(cm.unload, r.cycles.unload);
+  EXPECT_EQ(r.cycles.start_to_done, r.cycles.frame + 1);
+  std::printf("N 32, P 4, GS variant units (%s): pass %llu, loop %llu cycles; frame %llu at 4 loops\n",
+              variants_on ? "on" : "off", static_cast<unsigned long long>(r.cycles.pass_last),
+              static_cast<unsigned long long>(r.cycles.iteration_last), static_cast<unsigned long long>(r.cycles.frame));
+}
+
+// The units cost their pipeline stages whether a frame uses them or not.
+TEST(RtlCycles, EqualTheCycleModelAtN32WithGsVariantUnits) {
+  variant_cycles_equal_the_model(false);
+  variant_cycles_equal_the_model(true);
 }
 
 }  // namespace

@@ -23,7 +23,9 @@ struct TopCase {
 };
 
 // D/r0 = 4 at 4 px per r0: the design gives N = 32, the size CI cosimulates.
-inline TopCase top_case(double d_r0, int oversample, std::uint64_t seed, int max_iter = 20, double tol_m = 1e-9) {
+// pupamp, relax: the GS variants (hls::KernelConfig pupil_amplitude, relax word).
+inline TopCase top_case(double d_r0, int oversample, std::uint64_t seed, int max_iter = 20, double tol_m = 1e-9,
+                        bool pupamp = false, double relax = 1.0) {
   DesignInput in;
   in.d_r0 = d_r0;
   const Design d = design_sensor(in);
@@ -34,6 +36,8 @@ inline TopCase top_case(double d_r0, int oversample, std::uint64_t seed, int max
   cfg.tol = tol_m;
   TopCase c;
   c.tables = hls::generate_tables(hls::table_spec(setup, cfg, hls::FixedWidths()));
+  c.tables.config.pupil_amplitude = pupamp;
+  c.tables.config.relax = hls::KernelConfig::relax_word(relax);
   c.words = hls::to_detector_words(setup, m.intensities, hls::auto_gain(setup, m.intensities), nullptr);
   return c;
 }

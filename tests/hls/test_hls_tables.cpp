@@ -9,6 +9,7 @@
 #include "fixedpoint/cordic_table.hpp"
 #include "hls/generated/default_dr4.hpp"
 #include "hls/generated/default_dr8.hpp"
+#include "hls/relax.hpp"
 #include "hls_test_util.hpp"
 #include "model/propagator.hpp"
 
@@ -35,6 +36,8 @@ void same_words(double d_r0) {
   for (int i = 0; i < t.n * t.n; ++i) ASSERT_EQ(t.pupil[i], G::kPupil[i]) << i;
   for (int i = 0; i < 16; ++i) EXPECT_EQ(G::kCordicAngles[i], fx::cordic_angle_raw(i, G::kCordicAngleFrac));
   EXPECT_EQ(t.cordic_inv_gain, G::kCordicInvGain);
+  EXPECT_EQ(t.cordic_inv_gain2, inv_gain2_raw<VariantParams<128>>());
+  EXPECT_EQ(t.cordic_inv_gain2, 96667);  // round(2^18 / K_16^2), K_16 = 1.6467602
   EXPECT_EQ(t.config.crop_lo, G::kCropLo);
   EXPECT_EQ(t.config.crop_hi, G::kCropHi);
   EXPECT_EQ(t.config.n_pupil, G::kNPupil);
