@@ -31,8 +31,9 @@ struct GsConfig {
 
   // Variants of the loop (issue 9), all opt-in: the defaults are the plain
   // loop above, bit for bit. docs/results.md, "GS loop variants", measures
-  // each; none is in hls/ or rtl/ yet, so none is the default (and
-  // hls::reconstruct_fixed refuses them: variant_in_use()).
+  // each. pupil_amplitude and amplitude_relax are also in hls/ and rtl/ (the
+  // GS variant units, docs/architecture.md section 5); hls::reconstruct_fixed
+  // refuses the others (variant_in_use()).
   //
   // Loop order: the setup's plane indices (0-based) in the order the loop
   // visits them, each once; empty: the setup's order. The constructor checks
@@ -62,8 +63,8 @@ struct GsConfig {
 
   void validate() const;
   // The first variant field set away from the plain loop ("order",
-  // "momentum", ...), or empty for the plain loop: the engines that run only
-  // the plain loop (hls/, rtl/) refuse a config that names one.
+  // "momentum", ...), or empty for the plain loop: the fixed-point engine
+  // refuses a config that names one it does not have.
   std::string variant_in_use() const;
 };
 
