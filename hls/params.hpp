@@ -1,15 +1,17 @@
 // Every parameter of the fixed-point GS kernel, in one place.
 //
-//   Params<N, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow>
+//   Params<N, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits>
 //       compile time: sizes of every array, word widths, the FFT scaling
-//       schedule, CORDIC depth, the pipeline depth of every unit. Bad values
-//       fail a static_assert that names the parameter and the allowed range.
-//       Named instances (DefaultParams<N>, WordSweepParams<N, B>,
-//       CordicSweepParams<N, I>, TopParams) are at the end of the struct.
+//       schedule, CORDIC depth, the pipeline depth of every unit, whether
+//       the GS variant units are built. Bad values fail a static_assert that
+//       names the parameter and the allowed range. Named instances
+//       (DefaultParams<N>, WordSweepParams<N, B>, CordicSweepParams<N, I>,
+//       VariantParams<N>, TopParams) are at the end of the struct.
 //   KernelConfig
 //       run time (the registers a host writes before a frame): number of
 //       planes P (<= Params::kMaxPlanes), maximum iterations, detector
-//       window, convergence threshold, 1/n_pupil. The plane ORDER is the
+//       window, convergence threshold, 1/n_pupil, and with the variant units
+//       the pupil-amplitude reset and the relaxation word. The plane ORDER is the
 //       order of the transfer tables and of the intensity frames in the
 //       input stream (hls/tables.hpp). check() names the first violated rule.
 //   Status
