@@ -13,7 +13,7 @@
 //
 //   build/bench/bench_hls_plane_order [--config paper|default] [--oversample K]
 //       [--screens S] [--seed SEED] [--fft kiss|fftw] [--order 0123]...
-//       [--pupamp on|off] [--relax R] [--outliers on|off]
+//       [--pupamp on|off] [--relax R] [--outliers on|off] [--max-iter M]
 // --outliers on lists on stderr every screen where the fixed WFE exceeds the
 // double one by more than max(0.5 nm, 5%), with both loop counts.
 #include <algorithm>
@@ -40,6 +40,7 @@ struct Options {
   bool pupamp = false;
   double relax = 1.0;
   bool outliers = false;
+  int max_iter = 20;
 };
 
 Options parse(int argc, char** argv) {
@@ -57,6 +58,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--pupamp" && (v == "on" || v == "off")) o.pupamp = v == "on";
     else if (a == "--relax") o.relax = std::stod(v);
     else if (a == "--outliers" && (v == "on" || v == "off")) o.outliers = v == "on";
+    else if (a == "--max-iter") o.max_iter = std::stoi(v);
     else throw std::invalid_argument(a + " " + v + ": unknown option");
   }
   if (o.screens < 1) throw std::invalid_argument("screens = " + std::to_string(o.screens) + ": must be >= 1");
@@ -112,6 +114,7 @@ int run(const Options& o) {
   cfg.fft = o.fft;
   cfg.pupil_amplitude = o.pupamp;
   cfg.amplitude_relax = o.relax;
+  cfg.max_iter = o.max_iter;
   cfg.validate();
   std::string variants;
   if (o.pupamp) variants += ",pupamp";
