@@ -7,10 +7,15 @@
 // same screens and scores both with score_reconstruction. Per order and
 // engine: mean loops, not converged, mean / median WFE, failed unwraps
 // (issue 9's definition), and for the C model the clocks it counted per
-// frame.
+// frame. --pupamp and --relax r run the kernel's GS variants (the pupil
+// amplitude reset to a0, the relaxed replacement; hls/relax.hpp) on both
+// engines; the rows then name them after the order.
 //
 //   build/bench/bench_hls_plane_order [--config paper|default] [--oversample K]
 //       [--screens S] [--seed SEED] [--fft kiss|fftw] [--order 0123]...
+//       [--pupamp on|off] [--relax R] [--outliers on|off] [--max-iter M]
+// --outliers on lists on stderr every screen where the fixed WFE exceeds the
+// double one by more than max(0.5 nm, 5%), with both loop counts.
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -32,6 +37,10 @@ struct Options {
   std::uint64_t seed = 501;
   FftBackend fft = FftBackend::fftw;
   std::vector<std::string> orders;
+  bool pupamp = false;
+  double relax = 1.0;
+  bool outliers = false;
+  int max_iter = 20;
 };
 
 Options parse(int argc, char** argv) {
@@ -46,6 +55,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--seed") o.seed = std::stoull(v);
     else if (a == "--fft") o.fft = parse_fft_backend(v);
     else if (a == "--order") o.orders.push_back(v);
+    else if (a == "--pupamp" && (v == "on" || v == "off")) o.pupamp = v == "on";
+    else if (a == "--relax") o.relax = std::stod(v);
+    else if (a == "--outliers" && (v == "on" || v == "off")) o.outliers = v == "on";
+    else if (a == "--max-iter") o.max_iter = std::stoi(v);
     else throw std::invalid_argument(a + " " + v + ": unknown option");
   }
   if (o.screens < 1) throw std::invalid_argument("screens = " + std::to_string(o.screens) + ": must be >= 1");
@@ -99,6 +112,13 @@ int run(const Options& o) {
                setup.grid.n, o.screens, static_cast<unsigned long long>(o.seed));
   GsConfig cfg;
   cfg.fft = o.fft;
+  cfg.pupil_amplitude = o.pupamp;
+  cfg.amplitude_relax = o.relax;
+  cfg.max_iter = o.max_iter;
+  cfg.validate();
+  std::string variants;
+  if (o.pupamp) variants += ",pupamp";
+  if (o.relax != 1.0) variants += ",relax=" + format_g(o.relax);
   std::printf("| order | engine | mean loops | not converged in %d | WFE mean / median (nm) | failed unwraps | C model clocks per frame (mean) |\n",
               cfg.max_iter);
   std::printf("|---|---|---|---|---|---|---|\n");
@@ -108,20 +128,29 @@ int run(const Options& o) {
     for (std::size_t i = 0; i < k.size(); ++i) s.planes[i] = setup.planes[std::size_t(k[i])];
     const GsReconstructor gs(s, cfg);
     Tally d, f;
+    std::uint64_t seed = o.seed;
     for (const Measurement& m : screens) {
       std::vector<Image> frames;
       for (int i : k) frames.push_back(m.intensities[std::size_t(i)]);
       const GsResult rd = gs.run(frames);
-      d.add(score_reconstruction(s, rd, m), rd.iterations, rd.converged);
+      const Score sd = score_reconstruction(s, rd, m);
+      d.add(sd, rd.iterations, rd.converged);
       const hls::FixedOutcome fo = hls::reconstruct_fixed(s, cfg, frames);
-      f.add(score_reconstruction(s, hls::as_gs_result(fo), m), fo.iterations, fo.converged);
+      const Score sf = score_reconstruction(s, hls::as_gs_result(fo), m);
+      f.add(sf, fo.iterations, fo.converged);
+      if (o.outliers && sf.rms_wfe_nm > sd.rms_wfe_nm + std::max(0.5, 0.05 * sd.rms_wfe_nm))
+        std::fprintf(stderr, "order %s seed %llu: double %.2f nm in %d loops%s, fixed %.2f nm in %d loops%s\n",
+                     os.c_str(), static_cast<unsigned long long>(seed), sd.rms_wfe_nm, rd.iterations,
+                     rd.converged ? "" : " (not converged)", sf.rms_wfe_nm, fo.iterations,
+                     fo.converged ? "" : " (not converged)");
+      ++seed;
       f.cycles += double(fo.cycles);
       if (fo.saturations > 0 || fo.detector_saturations > 0)
         std::fprintf(stderr, "order %s: %ld saturations, %ld detector clamps\n", os.c_str(), fo.saturations,
                      fo.detector_saturations);
     }
-    d.print(os, "double");
-    f.print(os, "fixed (C model)");
+    d.print(os + variants, "double");
+    f.print(os + variants, "fixed (C model)");
     std::fflush(stdout);
   }
   return 0;
