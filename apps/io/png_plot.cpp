@@ -36,6 +36,7 @@ constexpr Rgb kInk{20, 20, 20};
 constexpr Rgb kInvalid{160, 160, 160};  // not in viridis; distinct from diverging's white
 constexpr Rgb kGrid{225, 225, 225};
 constexpr Rgb kLegendEdge{150, 150, 150};
+constexpr Rgb kMark{230, 30, 30};  // mark lines on heat maps: apart from viridis and the grey
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -299,6 +300,10 @@ void check_heatmap(const std::string& path, const Image& data, const Mask* valid
                                   std::to_string(e.y0) + ", " + std::to_string(e.y1) +
                                   "): must be finite with x0 != x1 and y0 != y1");
   }
+  for (const std::optional<AxisTicks>* t : {&o.x_ticks, &o.y_ticks})
+    if (*t && (*t)->at.size() != (*t)->labels.size())
+      throw std::invalid_argument(at + std::to_string((*t)->at.size()) + " tick positions for " +
+                                  std::to_string((*t)->labels.size()) + " labels: must be as many");
   if (o.min_size < 1 || o.min_size > kMaxDisplay)
     throw std::invalid_argument(at + "min_size = " + std::to_string(o.min_size) + ": must be in [1, " +
                                 std::to_string(kMaxDisplay) + "]");
@@ -348,8 +353,13 @@ Canvas render_heatmap(const Image& data, const Mask* valid, const PlotLabels& la
 
   const Extent ext = o.extent ? *o.extent : Extent{-0.5, cols - 0.5, -0.5, rows - 0.5};
   const auto [lo, hi] = color_range(data, valid, o);
-  const Ticks xt = fit_ticks(ext.x0, ext.x1, dw, true);
-  const Ticks yt = fit_ticks(ext.y0, ext.y1, dh, false);
+  auto given = [](const AxisTicks& t) {
+    Ticks out;
+    out.values = t.at, out.labels = t.labels;
+    return out;
+  };
+  const Ticks xt = o.x_ticks ? given(*o.x_ticks) : fit_ticks(ext.x0, ext.x1, dw, true);
+  const Ticks yt = o.y_ticks ? given(*o.y_ticks) : fit_ticks(ext.y0, ext.y1, dh, false);
   const Ticks ct = fit_ticks(lo, hi, dh, false);
 
   // Margins from the text they hold.
@@ -378,6 +388,19 @@ Canvas render_heatmap(const Image& data, const Mask* valid, const PlotLabels& la
     }
   }
   c.frame(left, top, dw, dh, kInk);
+  for (const MarkLine& m : o.marks) {
+    const double t = m.vertical ? (m.at - ext.x0) / (ext.x1 - ext.x0) : (m.at - ext.y0) / (ext.y1 - ext.y0);
+    if (!(t >= 0 && t <= 1)) continue;
+    if (m.vertical) {
+      const int x = left + static_cast<int>(std::lround(std::clamp(t * dw, 0.0, dw - 1.0)));
+      c.fill(x - 1, top, 2, dh, kMark);
+      c.text(std::min(x + 4, left + dw - text_width(m.label) - 2), top + 4, m.label, kMark);
+    } else {
+      const int y = top + dh - 1 - static_cast<int>(std::lround(std::clamp(t * dh, 0.0, dh - 1.0)));
+      c.fill(left, y - 1, dw, 2, kMark);
+      c.text(left + 4, std::max(top + 2, y - 4 - kCapHeight), m.label, kMark);
+    }
+  }
 
   // Axes: x ticks below, y ticks to the left (y0 at the bottom).
   const std::vector<double> xp = tick_positions(xt, ext.x0, ext.x1, dw);

@@ -37,8 +37,25 @@ struct Extent {
 // white at the middle, red; for residuals (use with symmetric = true).
 enum class Colormap { viridis, diverging };
 
+// Ticks placed by the caller (the cells of a map on a log grid, say): at
+// positions in extent coordinates, each with its label.
+struct AxisTicks {
+  std::vector<double> at;
+  std::vector<std::string> labels;
+};
+
+// A straight line across the image at `at` (extent coordinates), vertical
+// (an x value) or horizontal, drawn in red with its label inside the image.
+struct MarkLine {
+  bool vertical = true;
+  double at = 0;
+  std::string label;
+};
+
 struct HeatmapOptions {
   std::optional<Extent> extent;  // none: pixel indices (centres at 0, 1, ...)
+  std::optional<AxisTicks> x_ticks, y_ticks;  // none: evenly spaced ticks of the extent
+  std::vector<MarkLine> marks;                // outside the extent: not drawn
   Colormap colormap = Colormap::viridis;
   bool symmetric = false;                         // range [-m, m], m = max |value|
   std::optional<std::pair<double, double>> range;  // fixed [lo, hi]; overrides symmetric

@@ -3,6 +3,7 @@
 //   planes     3, 4 and 5 plane sets built from the design distances
 //   placement  Monte Carlo of random four-plane sets against the symmetric one
 //   sampling   detector pixels per r0 (the grid follows the design calculator)
+//   zmap       the symmetric four planes over a Z_near x Z_far grid (heat maps)
 //   export     the files of a finished study, from its store alone
 // Every (configuration, screen) point runs on --threads workers and is
 // committed to the study's store as it is done; --resume skips the stored
@@ -29,6 +30,7 @@ struct StudyOptions {
   OutputOptions out;
   int trials = 200;
   std::string sampling = "2,3,4,5,6,8";
+  std::string znear, zfar;  // zmap axes "A:B:K"; empty: the default (log_range.hpp)
   int threads = 1;
   std::string store;  // empty: default_store_path(--out)
   bool resume = false;
@@ -38,7 +40,8 @@ std::vector<StudyConfig> study_configs(const StudyOptions& o) {
   if (o.kind == "planes") return plane_set_configs(o.sensor);
   if (o.kind == "placement") return placement_configs(o.sensor, o.trials);
   if (o.kind == "sampling") return sampling_configs(o.sensor, o.sampling);
-  throw std::invalid_argument("study '" + o.kind + "': allowed: planes, placement, sampling, export");
+  if (o.kind == "zmap") return zmap_configs(o.sensor, zmap_axes(o.sensor, o.znear, o.zfar));
+  throw std::invalid_argument("study '" + o.kind + "': allowed: planes, placement, sampling, zmap, export");
 }
 
 // What the store is checked against on --resume: every input that changes a
@@ -57,9 +60,17 @@ nlohmann::json describe(const StudyOptions& o, const std::vector<StudyConfig>& c
   for (const StudyConfig& c : configs) {
     const SensorSetup setup = c.options.setup();
     list.push_back({{"name", c.name}, {"planes_m", c.planes}, {"x", c.x}, {"n", setup.grid.n}, {"dx_m", setup.grid.dx}});
+    if (c.near_index >= 0) list.back()["cell"] = {c.near_index, c.far_index};
   }
-  return {{"store_version", 1}, {"study", o.kind}, {"screens", s.screens}, {"d_r0", s.d_r0},
-          {"inputs", inputs},   {"configurations", list}};
+  nlohmann::json d{{"store_version", 1}, {"study", o.kind}, {"screens", s.screens}, {"d_r0", s.d_r0},
+                   {"inputs", inputs},   {"configurations", list}};
+  if (o.kind == "zmap") {  // the map's axes and the paper's two rules, for study_zmap_report.hpp
+    const ZmapAxes axes = zmap_axes(s, o.znear, o.zfar);
+    const Design design = s.design();
+    d["zmap"] = {{"z_near_m", axes.z_near}, {"z_far_m", axes.z_far}, {"talbot_m", design.z_near},
+                 {"far_rule_m", design.z_far}, {"c_far", DesignInput{}.c_far}};
+  }
+  return d;
 }
 
 void finish(const StudyOptions& o, OutputFolder& folder, const StudyStore& store) {
@@ -139,13 +150,15 @@ void run_export(const StudyOptions& o, const CLI::App& c) {
 
 void register_study(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
-  CLI::App* c = app.add_subcommand("study", "The paper's studies: plane number, placement, sampling; export a store");
-  c->add_option("kind", o->kind, "planes, placement, sampling, or export (the files of a stored study)")->required();
+  CLI::App* c = app.add_subcommand("study", "The paper's studies: plane number, placement, sampling, Z-map; export a store");
+  c->add_option("kind", o->kind, "planes, placement, sampling, zmap, or export (the files of a stored study)")->required();
   o->sensor.screens = 16;  // before the flags, so --help shows it
   add_sensor_flags(c, o->sensor);
   add_output_flags(c, o->out, "Output folder");
   add_integer(c, "--trials", o->trials, "placement: number of random four-plane sets", 1, 100000);
   add_list(c, "--sampling", o->sampling, "sampling: px per r0 values, comma-separated", Bounds::positive());
+  add_log_range(c, "--znear", o->znear, "zmap: Z_near values A:B:K, m, log-spaced (default: 6 from Z/4 to 4 Z of the design's)");
+  add_log_range(c, "--zfar", o->zfar, "zmap: Z_far values A:B:K, m, log-spaced (default: 6 from Z/4 to 4 Z of the design's)");
   add_threads_flag(c, o->threads);
   add_text(c, "--store", o->store, "Results store, SQLite (default: <out>.sqlite next to the --out folder)");
   c->add_flag("--resume", o->resume, "Keep the store's finished points and compute only the others");

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "apps/nlcwfs/log_range.hpp"
 #include "apps/nlcwfs/study_grid.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
 #include "model/random.hpp"
@@ -25,6 +26,32 @@ std::pair<double, double> near_far(const SensorOptions& base) {
   double lo = std::fabs(z[0]), hi = lo;
   for (double v : z) lo = std::min(lo, std::fabs(v)), hi = std::max(hi, std::fabs(v));
   return {lo, hi};
+}
+
+// One detector for every configuration of a study, the crop that holds
+// planes out to |z| = z_max (a configuration with far planes would otherwise
+// also get a larger detector for its near ones, and the comparison would be
+// the detectors'); each configuration on the grid of its own farthest plane
+// that holds that crop (study_grid.hpp), its screens cut from the widest
+// (study_point.hpp).
+int shared_detector_px(const SensorOptions& base, double z_max) {
+  if (base.detector_px >= 0) return base.detector_px;
+  SensorOptions widest = base;
+  widest.planes = plane_list({-z_max, z_max});
+  return widest.setup().detector_px;
+}
+
+SensorOptions with_planes(const SensorOptions& base, const std::vector<double>& z, int detector_px) {
+  SensorOptions o = base;
+  o.planes = plane_list(z);
+  o.detector_px = detector_px;
+  return with_own_grid(o);
+}
+
+std::string km_text(double z) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", z / 1e3);
+  return buf;
 }
 
 }  // namespace
@@ -67,21 +94,9 @@ std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials
   const auto [zn, zf] = near_far(base);
   const std::vector<double> symmetric{-zn, zn, -zf, zf};
   GaussianRng rng(base.seed ^ 0x5eedULL);
-  // One detector for every set, the crop that holds the farthest possible
-  // plane (a set with far planes would otherwise also get a larger detector
-  // for its near ones, and the comparison would be the detectors'); each set
-  // on the grid of its own farthest plane that holds that crop
-  // (study_grid.hpp), its screens cut from the widest (study_point.hpp).
   const double lo = 0.25 * zn, hi = 1.5 * zf;
-  SensorOptions widest = base;
-  widest.planes = plane_list({-hi, hi});
-  const int detector_px = base.detector_px >= 0 ? base.detector_px : widest.setup().detector_px;
-  auto with_planes = [&](const std::vector<double>& z) {
-    SensorOptions o = base;
-    o.planes = plane_list(z);
-    o.detector_px = detector_px;
-    return with_own_grid(o);
-  };
+  const int detector_px = shared_detector_px(base, hi);
+  auto with_planes = [&](const std::vector<double>& z) { return app::with_planes(base, z, detector_px); };
   std::vector<StudyConfig> out{{"symmetric", symmetric, 0, with_planes(symmetric)}};
   for (int t = 1; t <= trials; ++t) {
     std::vector<double> z;
@@ -89,6 +104,32 @@ std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials
     for (int k = 3; k > 0; --k) std::swap(z[k], z[int(rng.uniform() * (k + 1))]);  // Fisher-Yates
     out.push_back({"random " + std::to_string(t), z, double(t), with_planes(z)});
   }
+  return out;
+}
+
+// Default axes: 6 values from Z / 4 to 4 Z about the design's (or the given
+// set's) Z_near and Z_far (docs/usage.md, "study zmap").
+ZmapAxes zmap_axes(const SensorOptions& base, const std::string& znear, const std::string& zfar) {
+  const auto [zn, zf] = near_far(base);
+  auto axis = [](const std::string& flag, const std::string& text, double z) {
+    return (text.empty() ? LogRange{0.25 * z, 4 * z, 6} : parse_log_range(flag, text)).values();
+  };
+  return {axis("--znear", znear, zn), axis("--zfar", zfar, zf)};
+}
+
+std::vector<StudyConfig> zmap_configs(const SensorOptions& base, const ZmapAxes& axes) {
+  const int detector_px = shared_detector_px(base, axes.z_far.back());
+  std::vector<StudyConfig> out;
+  for (std::size_t f = 0; f < axes.z_far.size(); ++f)
+    for (std::size_t n = 0; n < axes.z_near.size(); ++n) {
+      const double zn = axes.z_near[n], zf = axes.z_far[f];
+      if (zn >= zf) continue;  // the paper's maps leave Z_near >= Z_far empty
+      const std::vector<double> z{-zn, zn, -zf, zf};
+      out.push_back({"Zn " + km_text(zn) + " km, Zf " + km_text(zf) + " km", z, zn, with_planes(base, z, detector_px),
+                     int(n), int(f)});
+    }
+  if (out.empty())
+    throw std::invalid_argument("--znear, --zfar: every cell has Z_near >= Z_far; allowed: axes with some Z_near < Z_far");
   return out;
 }
 

@@ -17,7 +17,14 @@ struct StudyConfig {
   std::vector<double> planes;  // m, loop order
   double x = 0;                // the study's abscissa (plane count, px per r0, trial)
   SensorOptions options;       // what its screens are simulated and reconstructed with
+  int near_index = -1, far_index = -1;  // zmap: the cell of the map (Z_near, Z_far), else -1
 };
+
+// The axes of a zmap study: the flags' ranges, or the default (log_range.hpp).
+struct ZmapAxes {
+  std::vector<double> z_near, z_far;  // m, ascending
+};
+ZmapAxes zmap_axes(const SensorOptions& base, const std::string& znear, const std::string& zfar);
 
 // planes: 3, 4 and 5 plane sets from Z_near and Z_far.
 std::vector<StudyConfig> plane_set_configs(const SensorOptions& base);
@@ -25,6 +32,10 @@ std::vector<StudyConfig> plane_set_configs(const SensorOptions& base);
 std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials);
 // sampling: one configuration per px-per-r0 value of the list.
 std::vector<StudyConfig> sampling_configs(const SensorOptions& base, const std::string& list);
+
+// zmap: the symmetric four planes (-Zn, +Zn, -Zf, +Zf, as placement's) at
+// every cell of the axes with Z_near < Z_far, Z_near fastest.
+std::vector<StudyConfig> zmap_configs(const SensorOptions& base, const ZmapAxes& axes);
 
 // z as the --planes flag takes it, every digit kept.
 std::string plane_list(const std::vector<double>& z);

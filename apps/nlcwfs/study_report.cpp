@@ -7,6 +7,7 @@
 
 #include "apps/io/atomic_file.hpp"
 #include "apps/io/png_plot.hpp"
+#include "apps/nlcwfs/study_zmap_report.hpp"
 
 namespace nlcwfs::app {
 namespace {
@@ -130,6 +131,7 @@ nlohmann::json study_json(const nlohmann::json& description, const std::vector<s
     j["fraction_better_wfe"] = double(better) / double(rows.size() - 1);
     j["fraction_better_both"] = double(better_both) / double(rows.size() - 1);
   }
+  if (kind == "zmap") j["zmap"] = zmap_json(description, j["rows"]);
   return j;
 }
 
@@ -159,6 +161,7 @@ void write_study_files(const OutputFolder& folder, const nlohmann::json& descrip
   write_text(folder.file("study.csv"), rows);
   write_text(folder.file("study_points.csv"), per);
   write_picture(folder, results);
+  if (results.contains("zmap")) write_zmap_files(folder, results);
 }
 
 void print_study_table(const nlohmann::json& j, const std::string& target) {
@@ -176,6 +179,7 @@ void print_study_table(const nlohmann::json& j, const std::string& target) {
   if (kind == "placement")
     std::printf("  random sets better than symmetric: %.2f%% on WFE, %.2f%% on WFE and iterations\n",
                 100 * j["fraction_better_wfe"].get<double>(), 100 * j["fraction_better_both"].get<double>());
+  if (kind == "zmap") print_zmap_best(j["zmap"]);
   std::printf("results in %s/\n", target.c_str());
 }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "apps/nlcwfs/flag_origin.hpp"
+#include "apps/nlcwfs/log_range.hpp"
 #include "apps/nlcwfs/strict_number.hpp"
 
 namespace nlcwfs::app {
@@ -93,6 +94,14 @@ CLI::Option* add_list(CLI::App* c, const std::string& flag, std::string& target,
   });
   if (!target.empty()) o->default_str(target);
   return o;
+}
+
+CLI::Option* add_log_range(CLI::App* c, const std::string& flag, std::string& target, const std::string& help) {
+  return typed(c, flag, help, kKindText, [&target, flag](const std::string& text) {
+    refuse_empty(flag, text, "A:B:K");
+    parse_log_range(flag_label(flag), text);
+    target = text;
+  });
 }
 
 }  // namespace nlcwfs::app

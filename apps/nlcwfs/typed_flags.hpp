@@ -48,6 +48,10 @@ CLI::Option* add_text(CLI::App* c, const std::string& flag, std::string& target,
 CLI::Option* add_list(CLI::App* c, const std::string& flag, std::string& target, const std::string& help,
                       Bounds b);
 
+// A log-spaced range "A:B:K" (log_range.hpp), kept as text and checked now;
+// an empty target means the flag was not given.
+CLI::Option* add_log_range(CLI::App* c, const std::string& flag, std::string& target, const std::string& help);
+
 constexpr long long kMaxSeed = 9223372036854775807LL;
 
 }  // namespace nlcwfs::app

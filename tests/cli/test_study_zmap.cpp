@@ -1,0 +1,102 @@
+// Issue 12: the Z_near x Z_far map study (docs/usage.md, "study zmap").
+// It runs through the study runner, so every --threads gives the same bytes;
+// the cells with Z_near >= Z_far are not computed and are marked empty; bad
+// axes are refused before anything is written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace fs = std::filesystem;
+using namespace nlcwfs::cli_test;
+
+namespace {
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// Axes 20, 40, 80 km and 40, 80, 160 km: three cells with Z_near >= Z_far
+// (two of them equal, the boundary), six computed.
+const std::vector<std::string> kZmap{"study",   "zmap",        "--dr0",  "4",          "--screens", "2",
+                                     "--znear", "20e3:80e3:3", "--zfar", "40e3:160e3:3", "--oversample", "1",
+                                     "--max-iter", "5"};
+
+class StudyZmap : public CliFixture {
+ protected:
+  StudyZmap() : CliFixture("nlcwfs_test_study_zmap") {}
+};
+
+TEST_F(StudyZmap, SameBytesForOneAndTwoThreadsAndEmptyCellsNotComputed) {
+  ok(kZmap + std::vector<std::string>{"--threads", "1", "--out", "t1"});
+  ok(kZmap + std::vector<std::string>{"--threads", "2", "--out", "t2"});
+  for (const char* f : {"study.json", "study.csv", "study_points.csv", "study.png", "study_map.csv",
+                        "study_zmap_wfe.png", "study_zmap_loops.png"}) {
+    ASSERT_TRUE(fs::is_regular_file(path(std::string("t1/") + f))) << f;
+    EXPECT_TRUE(bytes(std::string("t1/") + f) == bytes(std::string("t2/") + f)) << f << " differs between T = 1 and 2";
+  }
+  const nlohmann::json j = nlohmann::json::parse(bytes("t1/study.json"));
+  ASSERT_EQ(j["rows"].size(), 6u);
+  for (const auto& row : j["rows"]) {
+    const double zn = std::fabs(row["planes_m"][0].get<double>()), zf = std::fabs(row["planes_m"][2].get<double>());
+    EXPECT_LT(zn, zf) << row["name"];
+  }
+  const nlohmann::json& z = j["zmap"];
+  ASSERT_EQ(z["z_near_m"], nlohmann::json({20e3, 40e3, 80e3}));
+  ASSERT_EQ(z["z_far_m"], nlohmann::json({40e3, 80e3, 160e3}));
+  int empty = 0;
+  for (std::size_t f = 0; f < 3; ++f)
+    for (std::size_t n = 0; n < 3; ++n) {
+      const bool computed = z["z_near_m"][n].get<double>() < z["z_far_m"][f].get<double>();
+      EXPECT_EQ(z["rms_wfe_nm"][f][n].is_null(), !computed) << f << "," << n;
+      EXPECT_EQ(z["iterations"][f][n].is_null(), !computed) << f << "," << n;
+      if (computed) {
+        EXPECT_GT(z["rms_wfe_nm"][f][n].get<double>(), 0.0);
+      }
+      empty += computed ? 0 : 1;
+    }
+  EXPECT_EQ(empty, 3);
+  // 6 configurations x 2 screens, and the map's CSV marks the other three cells.
+  const std::string points = bytes("t1/study_points.csv");
+  EXPECT_EQ(std::count(points.begin(), points.end(), '\n'), 1 + 12);
+  const std::string map = bytes("t1/study_map.csv");
+  EXPECT_EQ(std::count(map.begin(), map.end(), '\n'), 1 + 9);
+  std::size_t marked = 0;
+  for (std::size_t at = map.find("empty: Z_near >= Z_far"); at != std::string::npos; at = map.find("empty:", at + 1))
+    ++marked;
+  EXPECT_EQ(marked, 3u);
+  EXPECT_TRUE(contains(map, "80000,40000,empty")) << map;
+  // The best cell is the computed cell of least sigma.
+  double least = 1e300;
+  for (const auto& row : j["rows"]) least = std::min(least, row["metrics"]["rms_wfe_nm"].get<double>());
+  EXPECT_EQ(z["best"]["rms_wfe_nm"].get<double>(), least);
+}
+
+TEST_F(StudyZmap, ExportWritesTheMapsFromTheStore) {
+  ok(kZmap + std::vector<std::string>{"--out", "st"});
+  ok({"study", "export", "--store", "st.sqlite", "--out", "ex"});
+  for (const char* f : {"study.json", "study_map.csv", "study_zmap_wfe.png", "study_zmap_loops.png"})
+    EXPECT_TRUE(bytes(std::string("st/") + f) == bytes(std::string("ex/") + f)) << f;
+}
+
+TEST_F(StudyZmap, BadAxesAreRefusedBeforeAnyOutput) {
+  const std::vector<std::string> base{"study", "zmap", "--dr0", "4", "--screens", "1", "--out", "bad"};
+  expect_bad(base + std::vector<std::string>{"--znear", "80e3:20e3:3"}, {"--znear '80e3:20e3:3'", "A = 80000 > B = 20000", "allowed: A:B:K"});
+  expect_bad(base + std::vector<std::string>{"--zfar", "1e3:2e3:0"}, {"--zfar", "K = 0", "K from 1 to 64"});
+  expect_bad(base + std::vector<std::string>{"--znear", "-1:2e3:3"}, {"--znear", "A = -1 is not > 0"});
+  expect_bad(base + std::vector<std::string>{"--znear", "0:2e3:3"}, {"--znear", "A = 0 is not > 0"});
+  expect_bad(base + std::vector<std::string>{"--zfar", "1e3:2e3"}, {"--zfar", "not three fields"});
+  expect_bad(base + std::vector<std::string>{"--zfar", "1e3:2e3:1.5"}, {"--zfar", "K = '1.5'"});
+  expect_bad(base + std::vector<std::string>{"--znear", "100e3:200e3:2", "--zfar", "10e3:50e3:2"},
+             {"every cell has Z_near >= Z_far"});
+  EXPECT_FALSE(fs::exists(path("bad.sqlite")));
+}
+
+}  // namespace
