@@ -24,4 +24,11 @@ cp "$out/study_planes/study.png" "$root/docs/figures/study_planes.png"
 cp "$out/study_sampling/study.png" "$root/docs/figures/study_sampling.png"
 [ "${SKIP_PLACEMENT:-0}" = 1 ] || "$exe" study placement $paper4 --screens 8 --trials 200 --out "$out/study_placement" > "$out/study_placement.txt"
 [ "${SKIP_PLACEMENT:-0}" = 1 ] || cp "$out/study_placement/study.png" "$root/docs/figures/study_placement.png"
+# Z_near x Z_far maps (results.md, "Z_near x Z_far maps").
+for d in 4 8; do
+  screens=$([ $d = 4 ] && echo 16 || echo 8)
+  "$exe" study zmap --dr0 $d --screens $screens --fft fftw --out "$out/study_zmap_dr$d" > "$out/study_zmap_dr$d.txt"
+  cp "$out/study_zmap_dr$d/study_zmap_wfe.png" "$root/docs/figures/study_zmap_dr${d}_wfe.png"
+  cp "$out/study_zmap_dr$d/study_zmap_loops.png" "$root/docs/figures/study_zmap_dr${d}_loops.png"
+done
 echo "done: $out"
