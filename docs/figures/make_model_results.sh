@@ -2,7 +2,8 @@
 # Regenerates the reference-model figures and tables of docs/results.md:
 #   bash docs/figures/make_model_results.sh [build/apps/nlcwfs/nlcwfs] [out-folder]
 # Pictures land in docs/figures/, raw JSON in the out folder (default
-# /tmp/nlcwfs-results). Takes about 15 minutes on the 2-core machine.
+# /tmp/nlcwfs-results). Takes about 25 minutes on the 2-core machine (the
+# D/r0 = 8 Z-map about 8 of them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 exe=${1:-$root/build/apps/nlcwfs/nlcwfs}
