@@ -86,6 +86,21 @@ TEST_F(StudyZmap, ExportWritesTheMapsFromTheStore) {
     EXPECT_TRUE(bytes(std::string("st/") + f) == bytes(std::string("ex/") + f)) << f;
 }
 
+// The axes are part of the study's description: a resume with the same ones
+// keeps every point and writes the same maps, with other ones is refused.
+TEST_F(StudyZmap, ResumeKeepsTheMapAndRefusesOtherAxes) {
+  ok(kZmap + std::vector<std::string>{"--out", "st"});
+  const std::string map = bytes("st/study_zmap_wfe.png"), json = bytes("st/study.json");
+  const Result again = ok(kZmap + std::vector<std::string>{"--out", "st", "--resume"});
+  EXPECT_TRUE(contains(again.out, "points: 0 computed, 12 from the store")) << again.out;
+  EXPECT_TRUE(bytes("st/study_zmap_wfe.png") == map);
+  EXPECT_TRUE(bytes("st/study.json") == json);
+  std::vector<std::string> other = kZmap;
+  for (std::size_t i = 0; i + 1 < other.size(); ++i)
+    if (other[i] == "--zfar") other[i + 1] = "40e3:320e3:4";
+  expect_bad(other + std::vector<std::string>{"--out", "st2", "--store", "st.sqlite", "--resume"}, {"'st.sqlite'", "holds another study"});
+}
+
 TEST_F(StudyZmap, BadAxesAreRefusedBeforeAnyOutput) {
   const std::vector<std::string> base{"study", "zmap", "--dr0", "4", "--screens", "1", "--out", "bad"};
   expect_bad(base + std::vector<std::string>{"--znear", "80e3:20e3:3"}, {"--znear '80e3:20e3:3'", "A = 80000 > B = 20000", "allowed: A:B:K"});
