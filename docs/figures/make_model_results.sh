@@ -2,7 +2,8 @@
 # Regenerates the reference-model figures and tables of docs/results.md:
 #   bash docs/figures/make_model_results.sh [build/apps/nlcwfs/nlcwfs] [out-folder]
 # Pictures land in docs/figures/, raw JSON in the out folder (default
-# /tmp/nlcwfs-results). Takes about 15 minutes on the 2-core machine.
+# /tmp/nlcwfs-results). Takes about 25 minutes on the 2-core machine (the
+# D/r0 = 8 Z-map about 8 of them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 exe=${1:-$root/build/apps/nlcwfs/nlcwfs}
@@ -24,4 +25,11 @@ cp "$out/study_planes/study.png" "$root/docs/figures/study_planes.png"
 cp "$out/study_sampling/study.png" "$root/docs/figures/study_sampling.png"
 [ "${SKIP_PLACEMENT:-0}" = 1 ] || "$exe" study placement $paper4 --screens 8 --trials 200 --out "$out/study_placement" > "$out/study_placement.txt"
 [ "${SKIP_PLACEMENT:-0}" = 1 ] || cp "$out/study_placement/study.png" "$root/docs/figures/study_placement.png"
+# Z_near x Z_far maps (results.md, "Z_near x Z_far maps").
+for d in 4 8; do
+  screens=$([ $d = 4 ] && echo 16 || echo 8)
+  "$exe" study zmap --dr0 $d --screens $screens --fft fftw --out "$out/study_zmap_dr$d" > "$out/study_zmap_dr$d.txt"
+  cp "$out/study_zmap_dr$d/study_zmap_wfe.png" "$root/docs/figures/study_zmap_dr${d}_wfe.png"
+  cp "$out/study_zmap_dr$d/study_zmap_loops.png" "$root/docs/figures/study_zmap_dr${d}_loops.png"
+done
 echo "done: $out"
