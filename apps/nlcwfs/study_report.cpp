@@ -8,24 +8,10 @@
 #include "apps/io/atomic_file.hpp"
 #include "apps/io/png_plot.hpp"
 #include "apps/nlcwfs/study_zmap_report.hpp"
+#include "apps/nlcwfs/study_text.hpp"
 
 namespace nlcwfs::app {
 namespace {
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  io::AtomicFile f(path);
-  std::ofstream os(f.temp_path());
-  os << text;
-  os.close();
-  if (!os) throw std::runtime_error("cannot write '" + path + "'");
-  f.commit();
-}
 
 // A CSV field: quoted, as the names hold spaces, signs and commas.
 std::string csv_text(const std::string& s) {
@@ -36,7 +22,7 @@ std::string csv_text(const std::string& s) {
 
 std::string plane_cell(const nlohmann::json& planes) {
   std::string s;
-  for (const auto& z : planes) s += (s.empty() ? "" : ";") + number(z.get<double>());
+  for (const auto& z : planes) s += (s.empty() ? "" : ";") + exact_number(z.get<double>());
   return s;
 }
 
@@ -142,24 +128,24 @@ void write_study_files(const OutputFolder& folder, const nlohmann::json& descrip
   std::string rows = "config,name,x,planes_m,n,dx_m,rms_wfe_nm,rms_wfe_wrapped_nm,strehl,iterations,converged,unwrap_failures\n";
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const nlohmann::json& m = results["rows"][c]["metrics"];
-    rows += std::to_string(c) + "," + csv_text(configs[c]["name"]) + "," + number(configs[c]["x"]) + "," +
+    rows += std::to_string(c) + "," + csv_text(configs[c]["name"]) + "," + exact_number(configs[c]["x"]) + "," +
             plane_cell(configs[c]["planes_m"]) + "," + std::to_string(configs[c]["n"].get<int>()) + "," +
-            number(configs[c]["dx_m"]) + "," + number(m["rms_wfe_nm"]) + "," + number(m["rms_wfe_wrapped_nm"]) + "," +
-            number(m["strehl"]) + "," + number(m["iterations"]) + "," + std::to_string(m["converged"].get<int>()) +
+            exact_number(configs[c]["dx_m"]) + "," + exact_number(m["rms_wfe_nm"]) + "," + exact_number(m["rms_wfe_wrapped_nm"]) + "," +
+            exact_number(m["strehl"]) + "," + exact_number(m["iterations"]) + "," + std::to_string(m["converged"].get<int>()) +
             "," + std::to_string(m["unwrap_failures"].get<int>()) + "\n";
   }
   std::string per = "config,screen,seed,rms_wfe_nm,rms_wfe_wrapped_nm,strehl,iterations,converged,unwrap_failed,negative_pixels\n";
   for (std::size_t c = 0; c < configs.size(); ++c)
     for (int s = 0; s < screens; ++s) {
       const PointResult& p = point(points, c * std::size_t(screens) + std::size_t(s));
-      per += std::to_string(c) + "," + std::to_string(s) + "," + std::to_string(p.seed) + "," + number(p.rms_wfe_nm) +
-             "," + number(p.rms_wfe_wrapped_nm) + "," + number(p.strehl) + "," + std::to_string(p.iterations) + "," +
+      per += std::to_string(c) + "," + std::to_string(s) + "," + std::to_string(p.seed) + "," + exact_number(p.rms_wfe_nm) +
+             "," + exact_number(p.rms_wfe_wrapped_nm) + "," + exact_number(p.strehl) + "," + std::to_string(p.iterations) + "," +
              (p.converged ? "1" : "0") + "," + (p.unwrap_failed ? "1" : "0") + "," +
              std::to_string(p.negative_pixels) + "\n";
     }
-  write_text(folder.file("study.json"), results.dump(2) + "\n");
-  write_text(folder.file("study.csv"), rows);
-  write_text(folder.file("study_points.csv"), per);
+  write_text_file(folder.file("study.json"), results.dump(2) + "\n");
+  write_text_file(folder.file("study.csv"), rows);
+  write_text_file(folder.file("study_points.csv"), per);
   write_picture(folder, results);
   if (results.contains("zmap")) write_zmap_files(folder, results);
 }

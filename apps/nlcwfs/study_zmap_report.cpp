@@ -7,15 +7,10 @@
 
 #include "apps/io/atomic_file.hpp"
 #include "apps/io/png_plot.hpp"
+#include "apps/nlcwfs/study_text.hpp"
 
 namespace nlcwfs::app {
 namespace {
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::string km(double z_m) {
   char buf[32];
@@ -63,15 +58,6 @@ void picture(const std::string& path, const nlohmann::json& results, const std::
   io::heatmap(path, data, &valid, {title, "Z_near (km, log scale)", "Z_far (km, log scale)", bar}, o);
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  io::AtomicFile f(path);
-  std::ofstream os(f.temp_path());
-  os << text;
-  os.close();
-  if (!os) throw std::runtime_error("cannot write '" + path + "'");
-  f.commit();
-}
-
 }  // namespace
 
 nlohmann::json zmap_json(const nlohmann::json& description, const nlohmann::json& rows) {
@@ -105,12 +91,12 @@ void write_zmap_files(const OutputFolder& folder, const nlohmann::json& results)
   for (std::size_t f = 0; f < z["z_far_m"].size(); ++f)
     for (std::size_t n = 0; n < z["z_near_m"].size(); ++n) {
       const nlohmann::json& w = z["rms_wfe_nm"][f][n];
-      csv += number(z["z_near_m"][n]) + "," + number(z["z_far_m"][f]) + "," +
+      csv += exact_number(z["z_near_m"][n]) + "," + exact_number(z["z_far_m"][f]) + "," +
              (w.is_null() ? std::string("empty: Z_near >= Z_far,,")
-                          : "computed," + number(w) + "," + number(z["iterations"][f][n])) +
+                          : "computed," + exact_number(w) + "," + exact_number(z["iterations"][f][n])) +
              "\n";
     }
-  write_text(folder.file("study_map.csv"), csv);
+  write_text_file(folder.file("study_map.csv"), csv);
   picture(folder.file("study_zmap_wfe.png"), results, "rms_wfe_nm", "Mean residual sigma", "residual WFE (nm RMS)");
   picture(folder.file("study_zmap_loops.png"), results, "iterations", "Mean GS loops", "GS loops");
 }

@@ -33,6 +33,12 @@ extern char** environ;
 
 namespace nlcwfs::cli_test {
 
+// Arguments joined: a command line built from shared parts.
+inline std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 // The whole file, as bytes ("" if it cannot be read).
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream is(p, std::ios::binary);

@@ -21,11 +21,6 @@ using namespace nlcwfs::cli_test;
 
 namespace {
 
-std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 const char* const kStudyFiles[] = {"study.json", "study.csv", "study_points.csv", "study.png"};
 
 // A placement study of 60 small points (about 1.5 s on one core).

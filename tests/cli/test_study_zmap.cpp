@@ -18,11 +18,6 @@ using namespace nlcwfs::cli_test;
 
 namespace {
 
-std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 // Axes 20, 40, 80 km and 40, 80, 160 km: three cells with Z_near >= Z_far
 // (two of them equal, the boundary), six computed.
 const std::vector<std::string> kZmap{"study",   "zmap",        "--dr0",  "4",          "--screens", "2",
