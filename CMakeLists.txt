@@ -14,6 +14,9 @@ endif()
 option(NLCWFS_AP_TYPES "Build the kernels against the vendor's ap_fixed.h" OFF)
 set(AP_TYPES_INCLUDE_DIR "" CACHE PATH "Folder holding the vendor's ap_fixed.h")
 option(NLCWFS_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# mpirun -np K nlcwfs study ... splits a study's points over K ranks
+# (docs/usage.md, "Studies on a cluster"); without it nothing links MPI.
+option(NLCWFS_MPI "Build nlcwfs study for mpirun (Debian's OpenMPI)" OFF)
 
 # Warnings are errors on project code only; no -ffast-math anywhere in model/
 # or fixedpoint/ (results must be reproducible bit for bit).
@@ -29,6 +32,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_path(KISSFFT_INCLUDE_DIR kissfft.hh PATH_SUFFIXES kissfft REQUIRED)
+if(NLCWFS_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND OR NOT MPIEXEC_EXECUTABLE)
+    message(FATAL_ERROR "NLCWFS_MPI=ON but no MPI C++ library and mpirun were found; allowed: install them "
+                        "(libopenmpi-dev openmpi-bin, scripts/install-deps.sh) or configure with -DNLCWFS_MPI=OFF")
+  endif()
+endif()
 
 enable_testing()
 find_package(GTest REQUIRED)

@@ -5,21 +5,26 @@
 //   sampling   detector pixels per r0 (the grid follows the design calculator)
 //   zmap       the symmetric four planes over a Z_near x Z_far grid (heat maps)
 //   export     the files of a finished study, from its store alone
-// Every (configuration, screen) point runs on --threads workers and is
-// committed to the study's store as it is done; --resume skips the stored
-// ones (docs/architecture.md, "The study runner"). Writes study.json,
+// Every (configuration, screen) point runs on --threads workers (on every
+// rank, under mpirun in an NLCWFS_MPI build) and is committed to the study's
+// store as it is done; --resume skips the stored ones (docs/architecture.md,
+// "The study runner"). Writes study.json,
 // study.csv, study_points.csv and study.png into --out and prints a table.
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <set>
 
 #include "apps/nlcwfs/commands.hpp"
-#include "apps/nlcwfs/progress.hpp"
 #include "apps/nlcwfs/study_report.hpp"
+#include "apps/nlcwfs/study_steps.hpp"
 #include "apps/nlcwfs/study_store.hpp"
 #include "apps/nlcwfs/threads_flag.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
-#include "apps/nlcwfs/worker_pool.hpp"
+#ifdef NLCWFS_HAVE_MPI
+#include "apps/nlcwfs/study_mpi.hpp"
+#endif
 
 namespace nlcwfs::app {
 namespace {
@@ -84,42 +89,66 @@ void finish(const StudyOptions& o, OutputFolder& folder, const StudyStore& store
     print_study_table(results, folder.target());
 }
 
-void run_study(const StudyOptions& o) {
-  const std::vector<StudyConfig> configs = study_configs(o);
-  const nlohmann::json description = describe(o, configs);
-  std::vector<PreparedConfig> prepared = prepare_configs(configs, o.threads);
-  OutputFolder folder(o.out.out);
-  StudyStore store = StudyStore::for_run(o.store.empty() ? default_store_path(o.out.out) : o.store, description, o.resume);
-
+// The study as steps (study_steps.hpp) over one shared state, for whichever
+// runner the process has: threads alone, or mpirun ranks each with threads.
+StudySteps study_steps(const StudyOptions& o) {
+  struct State {
+    std::vector<StudyConfig> configs;
+    nlohmann::json description;
+    std::vector<PreparedConfig> prepared;
+    std::vector<PointRunner> runners;
+    std::unique_ptr<OutputFolder> folder;
+    std::optional<StudyStore> store;
+  };
+  auto st = std::make_shared<State>();
   const int screens = o.sensor.screens;
-  std::vector<int> todo;
-  {
-    const auto done = store.points();
+  StudySteps steps;
+  steps.prepare = [st, o](int threads) {
+    st->configs = study_configs(o);
+    st->description = describe(o, st->configs);
+    st->prepared = prepare_configs(st->configs, threads);
+    st->runners.resize(std::size_t(std::max(1, threads)));
+  };
+  steps.open = [st, o] {
+    st->folder = std::make_unique<OutputFolder>(o.out.out);
+    st->store.emplace(StudyStore::for_run(o.store.empty() ? default_store_path(o.out.out) : o.store, st->description, o.resume));
+    std::vector<int> todo;
+    const auto done = st->store->points();
     for (std::size_t i = 0; i < done.size(); ++i)
       if (!done[i]) todo.push_back(int(i));
-  }
+    return todo;
+  };
   // With many configurations a worker takes one whole (its points still to
   // do), so it builds each reconstructor once; with few, single points, so
   // every worker keeps busy to the end. Either way a point's result is the same.
-  std::vector<std::vector<int>> tasks;
-  const bool whole_configs = configs.size() >= 4 * std::size_t(o.threads);
-  for (int i : todo)
-    if (tasks.empty() || !whole_configs || tasks.back().back() / screens != i / screens)
-      tasks.push_back({i});
-    else
-      tasks.back().push_back(i);
-  Progress progress("point", int(todo.size()));
-  std::vector<PointRunner> runners(std::size_t(std::max(1, o.threads)));
-  run_parallel(int(tasks.size()), o.threads, [&](int worker, int k) {
-    for (int i : tasks[std::size_t(k)]) {
-      store.put(i / screens, i % screens, runners[std::size_t(worker)].run(prepared, i / screens, i % screens));
-      progress.step();
-    }
-  });
-  finish(o, folder, store);
-  if (!o.out.json)
-    std::printf("points: %zu computed, %zu from the store %s\n", todo.size(), description["configurations"].size() * std::size_t(screens) - todo.size(),
-                store.path().c_str());
+  steps.tasks = [st, screens](const std::vector<int>& todo, int workers) {
+    std::vector<std::vector<int>> tasks;
+    const bool whole_configs = st->configs.size() >= 4 * std::size_t(std::max(1, workers));
+    for (int i : todo)
+      if (tasks.empty() || !whole_configs || tasks.back().back() / screens != i / screens)
+        tasks.push_back({i});
+      else
+        tasks.back().push_back(i);
+    return tasks;
+  };
+  steps.compute = [st, screens](int worker, int i) {
+    return st->runners[std::size_t(worker)].run(st->prepared, i / screens, i % screens);
+  };
+  steps.commit = [st, screens](int i, const PointResult& p) { st->store->put(i / screens, i % screens, p); };
+  steps.finish = [st, o, screens](std::size_t computed) {
+    finish(o, *st->folder, *st->store);
+    if (!o.out.json)
+      std::printf("points: %zu computed, %zu from the store %s\n", computed,
+                  st->description["configurations"].size() * std::size_t(screens) - computed, st->store->path().c_str());
+  };
+  return steps;
+}
+
+void run_study(const StudyOptions& o) {
+#ifdef NLCWFS_HAVE_MPI
+  if (launched_rank() >= 0) return run_study_over_ranks(study_steps(o), o.threads);
+#endif
+  run_study_here(study_steps(o), o.threads);
 }
 
 // export takes --store, --out and --json only: a study's other flags are in its store.
@@ -163,11 +192,20 @@ void register_study(CLI::App& app) {
   add_text(c, "--store", o->store, "Results store, SQLite (default: <out>.sqlite next to the --out folder)");
   c->add_flag("--resume", o->resume, "Keep the store's finished points and compute only the others");
   o->out.out = "study";
+#ifdef NLCWFS_HAVE_MPI
+  // Under mpirun only rank 0 speaks: the others' terminal output (bad input
+  // included, which every rank finds alike) goes nowhere (study_mpi.hpp).
+  c->preparse_callback([](std::size_t) { quiet_other_ranks(); });
+#endif
   c->callback([o, c] {
-    if (o->kind == "export")
+    if (o->kind == "export") {
+#ifdef NLCWFS_HAVE_MPI
+      if (launched_rank() > 0) return;  // export is rank 0's alone: it only reads the store
+#endif
       run_export(*o, *c);
-    else
+    } else {
       run_study(*o);
+    }
   });
 }
 

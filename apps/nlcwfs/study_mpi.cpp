@@ -1,0 +1,316 @@
+#include "apps/nlcwfs/study_mpi.hpp"
+
+#include <fcntl.h>
+#include <mpi.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <mutex>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <type_traits>
+
+#include "apps/nlcwfs/progress.hpp"
+#include "apps/nlcwfs/worker_pool.hpp"
+
+namespace nlcwfs::app {
+namespace {
+
+enum Tag : int { kPoint = 1, kDone = 2, kStop = 3, kFinish = 4 };
+
+// A finished point on its way to rank 0, as plain bytes: the ranks run one
+// binary on one kind of machine (docs/usage.md, "Studies on a cluster"), so
+// the doubles arrive bit for bit.
+struct PointPacket {
+  int point = -1;
+  PointResult result;
+};
+static_assert(std::is_trivially_copyable<PointPacket>::value, "a point is sent as bytes");
+
+// How a step ended on one rank, in a form that crosses ranks: enough for
+// main() to print the same message with the same exit code.
+struct Failure {
+  enum Kind : char { none = '0', bad_input = 'i', failed = 'f', out_of_memory = 'm', stopped = 's' };
+  Kind kind = none;
+  std::string message;
+
+  bool real() const { return kind != none && kind != stopped; }
+  std::string encode() const { return std::string(1, char(kind)) + message; }
+  static Failure decode(const std::string& text) {
+    Failure f;
+    if (!text.empty()) f.kind = Kind(text[0]), f.message = text.substr(1);
+    return f;
+  }
+  [[noreturn]] void raise() const {
+    if (kind == bad_input) throw std::invalid_argument(message);
+    if (kind == out_of_memory) throw std::bad_alloc();
+    throw std::runtime_error(message);
+  }
+};
+
+// Thrown in a worker told to stop because another rank failed.
+struct Stopped {};
+
+template <class F>
+Failure attempt(F&& f) {
+  try {
+    f();
+    return {};
+  } catch (const Stopped&) {
+    return {Failure::stopped, ""};
+  } catch (const std::invalid_argument& e) {
+    return {Failure::bad_input, e.what()};
+  } catch (const std::bad_alloc&) {
+    return {Failure::out_of_memory, ""};
+  } catch (const std::exception& e) {
+    return {Failure::failed, e.what()};
+  }
+}
+
+// MPI from MPI_Init to MPI_Finalize. Only the thread that made it calls MPI
+// (MPI_THREAD_FUNNELED); the workers hand their points to it.
+class MpiSession {
+ public:
+  MpiSession() {
+    int provided = 0;
+    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+      throw std::runtime_error("MPI did not start (MPI_Init_thread)");
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  }
+  ~MpiSession() { MPI_Finalize(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+void send_text(const std::string& text, int to, int tag) {
+  MPI_Send(text.data(), int(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
+}
+
+// The next message from `from` (any tag), whatever its length; its tag in *tag.
+std::string receive_text(int from, int* tag) {
+  MPI_Status st;
+  MPI_Probe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+  int n = 0;
+  MPI_Get_count(&st, MPI_CHAR, &n);
+  std::string text(std::size_t(n), '\0');
+  MPI_Recv(text.data(), n, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  *tag = st.MPI_TAG;
+  return text;
+}
+
+// After a step every rank took: every rank gets the lowest failing rank's failure.
+Failure agree(const Failure& mine, const MpiSession& mpi) {
+  const int candidate = mine.real() ? mpi.rank() : mpi.size();
+  int lowest = mpi.size();
+  MPI_Allreduce(&candidate, &lowest, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (lowest == mpi.size()) return {};
+  std::string text = mpi.rank() == lowest ? mine.encode() : std::string();
+  int n = int(text.size());
+  MPI_Bcast(&n, 1, MPI_INT, lowest, MPI_COMM_WORLD);
+  text.resize(std::size_t(n));
+  MPI_Bcast(text.data(), n, MPI_CHAR, lowest, MPI_COMM_WORLD);
+  return Failure::decode(text);
+}
+
+// This rank's tasks (k = rank, rank + K, ...) on its workers, on a thread of
+// its own so that the MPI thread stays free to talk. `deliver` runs on the
+// worker that computed the point.
+class Share {
+ public:
+  Share(const StudySteps& steps, const std::vector<std::vector<int>>& tasks, const MpiSession& mpi, int threads,
+        std::function<void(int, const PointResult&)> deliver)
+      : thread_([this, &steps, &tasks, &mpi, threads, deliver] {
+          const int rank = mpi.rank(), size = mpi.size();
+          const int mine = (int(tasks.size()) - rank + size - 1) / size;
+          failure_ = attempt([&] {
+            run_parallel(mine, threads, [&](int worker, int k) {
+              for (int i : tasks[std::size_t(rank + k * size)]) {
+                if (stop_.load()) throw Stopped{};
+                deliver(i, steps.compute(worker, i));
+              }
+            });
+          });
+          done_.store(true);
+        }) {}
+  ~Share() {
+    if (thread_.joinable()) thread_.join();
+  }
+  bool done() const { return done_.load(); }
+  void stop() { stop_.store(true); }
+  // Once done(): how the share ended (written before done() turns true).
+  const Failure& failure() const { return failure_; }
+  Failure finish() {
+    if (thread_.joinable()) thread_.join();
+    return failure_;
+  }
+
+ private:
+  std::atomic<bool> stop_{false}, done_{false};
+  Failure failure_;
+  std::thread thread_;  // last: it starts once the members above exist
+};
+
+void pause_briefly() { std::this_thread::sleep_for(std::chrono::milliseconds(1)); }
+
+// Rank 0: commit its own points and the others' as they arrive, until every
+// rank is done; on the first failure, stop every rank. Returns the failure
+// of the lowest rank that had one.
+Failure serve(const StudySteps& steps, const std::vector<std::vector<int>>& tasks, const MpiSession& mpi,
+              int threads, Progress& progress) {
+  Share share(steps, tasks, mpi, threads, [&](int i, const PointResult& p) {
+    steps.commit(i, p);
+    progress.step();
+  });
+  std::vector<Failure> by_rank(std::size_t(mpi.size()));
+  std::vector<bool> done(std::size_t(mpi.size()), false);
+  int waiting = mpi.size() - 1;
+  bool stopped = false;
+  auto failed = [&] {
+    for (const Failure& f : by_rank)
+      if (f.real()) return true;
+    return false;
+  };
+  bool own_done = false;
+  while (waiting > 0 || !own_done) {
+    if (!own_done && share.done()) {
+      own_done = true;
+      if (share.failure().real()) by_rank[0] = share.failure();
+    }
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (flag && st.MPI_TAG == kPoint) {
+      PointPacket p;
+      MPI_Recv(&p, int(sizeof p), MPI_BYTE, st.MPI_SOURCE, kPoint, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (!failed()) {
+        const Failure f = attempt([&] {
+          steps.commit(p.point, p.result);
+          progress.step();
+        });
+        if (f.real()) by_rank[0] = f;  // the store is rank 0's
+      }
+    } else if (flag) {
+      int tag = 0;
+      const Failure f = Failure::decode(receive_text(st.MPI_SOURCE, &tag));
+      if (tag == kDone) {
+        if (f.real()) by_rank[std::size_t(st.MPI_SOURCE)] = f;
+        done[std::size_t(st.MPI_SOURCE)] = true;
+        --waiting;
+      }
+    } else {
+      pause_briefly();
+    }
+    if (failed() && !stopped) {
+      share.stop();
+      for (int r = 1; r < mpi.size(); ++r)
+        if (!done[std::size_t(r)]) send_text("", r, kStop);
+      stopped = true;
+    }
+  }
+  share.finish();
+  for (const Failure& f : by_rank)
+    if (f.real()) return f;
+  return {};
+}
+
+// Ranks other than 0: send each point to rank 0 as the workers finish it,
+// then how the share ended; then wait for rank 0's word on the whole run.
+Failure feed(const StudySteps& steps, const std::vector<std::vector<int>>& tasks, const MpiSession& mpi,
+             int threads) {
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<PointPacket> queue;
+  Share share(steps, tasks, mpi, threads, [&](int i, const PointResult& p) {
+    PointPacket packet;
+    packet.point = i;
+    packet.result = p;
+    std::lock_guard<std::mutex> lock(mutex);
+    queue.push_back(packet);
+    ready.notify_one();
+  });
+  for (;;) {
+    const bool finished = share.done();  // before the drain: its last points are queued by then
+    std::deque<PointPacket> batch;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      if (queue.empty() && !finished) ready.wait_for(lock, std::chrono::milliseconds(2));
+      batch.swap(queue);
+    }
+    for (PointPacket& p : batch) MPI_Send(&p, int(sizeof p), MPI_BYTE, 0, kPoint, MPI_COMM_WORLD);
+    int flag = 0;
+    MPI_Iprobe(0, kStop, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+    if (flag) {
+      MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      share.stop();
+    }
+    if (finished && batch.empty()) break;
+  }
+  send_text(share.finish().encode(), 0, kDone);
+  for (;;) {  // a stop sent before rank 0 saw our end is read and dropped here
+    int tag = 0;
+    const std::string text = receive_text(0, &tag);
+    if (tag == kFinish) return Failure::decode(text);
+  }
+}
+
+}  // namespace
+
+int launched_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  return -1;
+}
+
+void quiet_other_ranks() {
+  if (launched_rank() <= 0) return;
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null < 0) return;  // then the rank still speaks: noisier, not wrong
+  ::dup2(null, 1);
+  ::dup2(null, 2);
+  ::close(null);
+}
+
+void run_study_over_ranks(const StudySteps& steps, int threads) {
+  MpiSession mpi;
+  // Every rank prepares (bad input is found alike everywhere, memory per
+  // node); rank 0 then opens the folder and the store, and only if all
+  // ranks are ready, so a failing rank leaves the store as it was.
+  Failure f = agree(attempt([&] { steps.prepare(threads); }), mpi);
+  if (f.real()) f.raise();
+  std::vector<int> todo;
+  if (mpi.rank() == 0) f = attempt([&] { todo = steps.open(); });
+  f = agree(f, mpi);
+  if (f.real()) f.raise();
+  // The points to do and the grouping are rank 0's, so every rank deals the
+  // same tasks even if their --threads defaults (the cores) differ.
+  int header[2] = {int(todo.size()), threads * mpi.size()};
+  MPI_Bcast(header, 2, MPI_INT, 0, MPI_COMM_WORLD);
+  todo.resize(std::size_t(header[0]));
+  MPI_Bcast(todo.data(), header[0], MPI_INT, 0, MPI_COMM_WORLD);
+  const std::vector<std::vector<int>> tasks = steps.tasks(todo, header[1]);
+
+  if (mpi.rank() == 0) {
+    Progress progress("point", int(todo.size()));  // every rank's points
+    f = serve(steps, tasks, mpi, threads, progress);
+    for (int r = 1; r < mpi.size(); ++r) send_text(f.encode(), r, kFinish);
+    if (f.real()) f.raise();
+    steps.finish(todo.size());
+  } else {
+    f = feed(steps, tasks, mpi, threads);
+    if (f.real()) f.raise();
+  }
+}
+
+}  // namespace nlcwfs::app

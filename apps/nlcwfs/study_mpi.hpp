@@ -1,0 +1,29 @@
+// A study over mpirun ranks (docs/architecture.md, "The study runner", and
+// docs/usage.md, "Studies on a cluster"); built only with -DNLCWFS_MPI=ON.
+// Every rank prepares the same configurations from the same flags; rank 0
+// alone opens the output folder and the store, and hands every rank the
+// points still to do. The tasks are dealt out in a static interleave (task k
+// to rank k mod K), each rank runs its share on its own --threads workers
+// and sends each finished point to rank 0, which commits it as it arrives.
+// A failure on any rank stops the others, and every rank ends with the
+// failure of the lowest rank that had one, so one message is printed.
+#pragma once
+
+#include "apps/nlcwfs/study_steps.hpp"
+
+namespace nlcwfs::app {
+
+// This process's rank as the launcher (mpirun, or a PMI/PMIx launcher such
+// as srun) put it in the environment, read before MPI starts; -1 when the
+// process was not started by one, and then the study runs on threads alone.
+int launched_rank();
+
+// Ranks other than 0 write nothing: their stdout and stderr go to /dev/null.
+// A no-op outside a launcher and on rank 0.
+void quiet_other_ranks();
+
+// The study on every rank of MPI_COMM_WORLD, `threads` workers each. Starts
+// and ends MPI. Throws, on every rank, the lowest failing rank's error.
+void run_study_over_ranks(const StudySteps& steps, int threads);
+
+}  // namespace nlcwfs::app

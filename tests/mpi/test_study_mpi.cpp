@@ -1,0 +1,207 @@
+// Issue 12, across machines (docs/usage.md, "Studies on a cluster"): a
+// study under `mpirun -np 2` writes the bytes of a threaded run (every output
+// file and the store's result rows), each rank with its own --threads; an
+// mpirun killed mid-way resumes under mpirun to the same bytes; bad input,
+// found on every rank or on rank 0 alone, fails the run with one message and
+// leaves the folder as it was. Built only with -DNLCWFS_MPI=ON (label mpi).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../cli/cli_fixture.hpp"
+
+namespace fs = std::filesystem;
+using namespace nlcwfs::cli_test;
+
+namespace {
+
+// A placement study of 60 small points (about 1.5 s on one core), and a
+// 3 x 3 Z-map (6 cells computed, 12 points), whose configurations differ in grid.
+const std::vector<std::string> kPlacement{"study",        "placement", "--dr0",       "4", "--screens", "2",
+                                          "--trials",     "29",        "--oversample", "1", "--max-iter", "5"};
+constexpr int kPlacementPoints = 60;
+const std::vector<std::string> kZmap{"study",   "zmap",        "--dr0",  "4",          "--screens", "2",
+                                     "--znear", "20e3:80e3:3", "--zfar", "40e3:160e3:3", "--oversample", "1",
+                                     "--max-iter", "5"};
+
+class StudyMpi : public CliFixture {
+ protected:
+  StudyMpi() : CliFixture("nlcwfs_test_study_mpi") {}
+  void SetUp() override {
+    CliFixture::SetUp();
+    // CI runs as root, which OpenMPI refuses unless told twice.
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  }
+
+  // `mpirun -np ranks --oversubscribe nlcwfs args...` in work/, not waited for.
+  Started start_mpi(int ranks, const std::vector<std::string>& args, const std::string& tag) {
+    Started s;
+    s.out = dir_ / (tag + ".out");
+    s.err = dir_ / (tag + ".err");
+    std::vector<std::string> argv_s{NLCWFS_MPIEXEC, "-np", std::to_string(ranks), "--oversubscribe", NLCWFS_EXE};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addchdir_np(&fa, work_.c_str());
+    const int e = posix_spawn(&s.pid, NLCWFS_MPIEXEC, &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (e != 0) ADD_FAILURE() << "cannot start " << NLCWFS_MPIEXEC << ": " << std::strerror(e);
+    return s;
+  }
+  Result run_mpi(int ranks, const std::vector<std::string>& args) {
+    const Started s = start_mpi(ranks, args, "mpi");
+    return collect_run(s.pid, s.out, s.err);
+  }
+  Result ok_mpi(int ranks, const std::vector<std::string>& args) {
+    Result r = run_mpi(ranks, args);
+    EXPECT_EQ(r.rc, 0) << "mpirun -np " << ranks << " " << join_args(args) << "\nstderr: " << r.err;
+    return r;
+  }
+
+  // Every file of two output folders, byte for byte.
+  void expect_same_folders(const std::string& a, const std::string& b) {
+    const std::set<std::string> names = files_in(path(a));
+    ASSERT_EQ(names, files_in(path(b))) << a << " and " << b << " hold different files";
+    ASSERT_TRUE(names.count("study.json") && names.count("study.png")) << a;
+    for (const std::string& f : names)
+      EXPECT_TRUE(bytes(a + "/" + f) == bytes(b + "/" + f)) << f << " differs between " << a << " and " << b;
+  }
+
+  // The store's description and every point row but its GS time (a timing,
+  // not a result), as text in (config, screen) order; doubles as their bits.
+  std::string store_rows(const std::string& name) {
+    sqlite3* db = nullptr;
+    std::string text;
+    if (sqlite3_open_v2(path(name).c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+      ADD_FAILURE() << "cannot open " << name;
+      sqlite3_close(db);
+      return text;
+    }
+    for (const char* sql : {"SELECT key, value FROM meta ORDER BY key",
+                            "SELECT config, screen, seed, quote(rms_wfe_nm), quote(rms_wfe_wrapped_nm), quote(strehl),"
+                            " iterations, converged, unwrap_failed, negative_pixels FROM points ORDER BY config, screen"}) {
+      sqlite3_stmt* st = nullptr;
+      EXPECT_EQ(sqlite3_prepare_v2(db, sql, -1, &st, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+      while (st && sqlite3_step(st) == SQLITE_ROW) {
+        for (int c = 0; c < sqlite3_column_count(st); ++c)
+          text += std::string(reinterpret_cast<const char*>(sqlite3_column_text(st, c))) + "|";
+        text += "\n";
+      }
+      sqlite3_finalize(st);
+    }
+    sqlite3_close(db);
+    return text;
+  }
+
+  // "points: K computed, M from the store ...": M, or -1 when absent.
+  static int points_from_store(const std::string& out) {
+    std::smatch m;
+    return std::regex_search(out, m, std::regex("points: (\\d+) computed, (\\d+) from the store")) ? std::stoi(m[2])
+                                                                                                    : -1;
+  }
+
+  static int count(const std::string& text, const std::string& part) {
+    int n = 0;
+    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+    return n;
+  }
+};
+
+TEST_F(StudyMpi, TwoRanksWriteTheBytesOfAThreadedRun) {
+  ok(kPlacement + std::vector<std::string>{"--threads", "2", "--out", "threads"});
+  const Result r = ok_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "ranks"});
+  expect_same_folders("threads", "ranks");
+  const std::string rows = store_rows("threads.sqlite");
+  EXPECT_EQ(count(rows, "\n"), 1 + kPlacementPoints) << "the description and every point";
+  EXPECT_EQ(rows, store_rows("ranks.sqlite"));
+  EXPECT_EQ(points_from_store(r.out), 0) << r.out;
+  EXPECT_EQ(count(r.out, "results in ranks/"), 1) << "only rank 0 speaks: " << r.out;
+}
+
+TEST_F(StudyMpi, TwoRanksOfTwoThreadsOnAZmap) {
+  ok(kZmap + std::vector<std::string>{"--threads", "1", "--out", "threads"});
+  ok_mpi(2, kZmap + std::vector<std::string>{"--threads", "2", "--out", "ranks"});
+  expect_same_folders("threads", "ranks");
+  EXPECT_EQ(store_rows("threads.sqlite"), store_rows("ranks.sqlite"));
+  std::set<std::string> top;
+  for (const auto& e : fs::directory_iterator(work_)) top.insert(e.path().filename().string());
+  EXPECT_EQ(top, (std::set<std::string>{"threads", "threads.sqlite", "ranks", "ranks.sqlite"}))
+      << "no rank leaves anything else";
+}
+
+// SIGTERM to mpirun (what a batch system sends when a job's time is up):
+// rank 0 removes its partial folder, the store keeps the points that reached
+// it, and --resume under mpirun computes only the others and ends with the
+// bytes of an uninterrupted run.
+TEST_F(StudyMpi, KilledMpiStudyResumesToTheSameBytes) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ok_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "whole"});
+  const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double delay = 0.5 * full_s;
+  bool midway = false;
+  for (int attempt = 0; attempt < 8 && !midway; ++attempt) {
+    fs::remove_all(path("cut"));
+    fs::remove(path("cut.sqlite"));
+    fs::remove(path("cut.sqlite-journal"));
+    const Started s = start_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "cut"}, "cut");
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    ::kill(s.pid, SIGTERM);
+    const int rc = wait_for(s);
+    const int stored_rc = run({"study", "export", "--store", "cut.sqlite", "--out", "cut-export"}).rc;
+    if (rc == 0 || stored_rc == 0) {  // finished before the signal: cut earlier
+      fs::remove_all(path("cut-export"));
+      delay *= 0.5;
+      continue;
+    }
+    EXPECT_FALSE(fs::exists(path("cut"))) << "the partial folder must be removed";
+    const Result resumed = ok_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "cut", "--resume"});
+    const int kept = points_from_store(resumed.out);
+    if (kept <= 0) {  // killed before the first point was stored: cut later
+      delay *= 2.0;
+      continue;
+    }
+    midway = true;
+    EXPECT_LT(kept, kPlacementPoints) << resumed.out;
+    expect_same_folders("whole", "cut");
+    EXPECT_EQ(store_rows("whole.sqlite"), store_rows("cut.sqlite"));
+  }
+  EXPECT_TRUE(midway) << "no attempt stopped the study between its first and last point";
+}
+
+// Bad flags (every rank finds them) and a store of another study (rank 0
+// alone finds it): one message, a non-zero exit, nothing written, the store
+// as it was.
+TEST_F(StudyMpi, BadInputOnAnyRankFailsTheRunWithOneMessage) {
+  const std::set<std::string> empty = tree();
+  Result r = run_mpi(2, kPlacement + std::vector<std::string>{"--trials", "0", "--out", "bad"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(count(r.err, "nlcwfs: error:"), 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "--trials = 0")) << r.err;
+  EXPECT_EQ(tree(), empty);
+
+  ok(kPlacement + std::vector<std::string>{"--out", "st"});
+  const std::set<std::string> before = tree();
+  const std::string store = bytes("st.sqlite");
+  r = run_mpi(2, kPlacement + std::vector<std::string>{"--screens", "3", "--out", "st", "--resume"});
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(count(r.err, "nlcwfs: error:"), 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "screens: stored 2, this run 3")) << r.err;
+  EXPECT_EQ(tree(), before) << "files left behind";
+  EXPECT_TRUE(bytes("st.sqlite") == store) << "a refused resume leaves the store as it was";
+}
+
+}  // namespace
