@@ -11,6 +11,7 @@ packages=(
   verilator yosys zlib1g-dev
   python3-numpy python3-matplotlib python3-scipy python3-astropy
   pybind11-dev python3-dev python3-pytest
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()
