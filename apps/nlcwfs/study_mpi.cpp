@@ -176,7 +176,7 @@ Failure serve(const StudySteps& steps, const std::vector<std::vector<int>>& task
   std::vector<Failure> by_rank(std::size_t(mpi.size()));
   std::vector<bool> done(std::size_t(mpi.size()), false);
   int waiting = mpi.size() - 1;
-  bool stopped = false;
+  bool stopped = false, store_failed = false;
   auto failed = [&] {
     for (const Failure& f : by_rank)
       if (f.real()) return true;
@@ -194,12 +194,14 @@ Failure serve(const StudySteps& steps, const std::vector<std::vector<int>>& task
     if (flag && st.MPI_TAG == kPoint) {
       PointPacket p;
       MPI_Recv(&p, int(sizeof p), MPI_BYTE, st.MPI_SOURCE, kPoint, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (!failed()) {
+      // Committed even after another rank failed (a finished point is good
+      // for --resume), unless the store itself failed.
+      if (!store_failed) {
         const Failure f = attempt([&] {
           steps.commit(p.point, p.result);
           progress.step();
         });
-        if (f.real()) by_rank[0] = f;  // the store is rank 0's
+        if (f.real()) by_rank[0] = f, store_failed = true;  // the store is rank 0's
       }
     } else if (flag) {
       int tag = 0;

@@ -41,13 +41,13 @@ class StudyMpi : public CliFixture {
     ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
   }
 
-  // `mpirun -np ranks --oversubscribe nlcwfs args...` in work/, not waited for.
-  Started start_mpi(int ranks, const std::vector<std::string>& args, const std::string& tag) {
+  // `mpirun --oversubscribe mpirun_args...` in work/, not waited for.
+  Started start_mpirun(const std::vector<std::string>& mpirun_args, const std::string& tag) {
     Started s;
     s.out = dir_ / (tag + ".out");
     s.err = dir_ / (tag + ".err");
-    std::vector<std::string> argv_s{NLCWFS_MPIEXEC, "-np", std::to_string(ranks), "--oversubscribe", NLCWFS_EXE};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<std::string> argv_s{NLCWFS_MPIEXEC, "--oversubscribe"};
+    argv_s.insert(argv_s.end(), mpirun_args.begin(), mpirun_args.end());
     std::vector<char*> argv;
     for (auto& a : argv_s) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -61,6 +61,10 @@ class StudyMpi : public CliFixture {
     posix_spawn_file_actions_destroy(&fa);
     if (e != 0) ADD_FAILURE() << "cannot start " << NLCWFS_MPIEXEC << ": " << std::strerror(e);
     return s;
+  }
+  // `mpirun -np ranks --oversubscribe nlcwfs args...`, not waited for.
+  Started start_mpi(int ranks, const std::vector<std::string>& args, const std::string& tag) {
+    return start_mpirun(std::vector<std::string>{"-np", std::to_string(ranks), NLCWFS_EXE} + args, tag);
   }
   Result run_mpi(int ranks, const std::vector<std::string>& args) {
     const Started s = start_mpi(ranks, args, "mpi");
@@ -182,15 +186,27 @@ TEST_F(StudyMpi, KilledMpiStudyResumesToTheSameBytes) {
   EXPECT_TRUE(midway) << "no attempt stopped the study between its first and last point";
 }
 
-// Bad flags (every rank finds them) and a store of another study (rank 0
-// alone finds it): one message, a non-zero exit, nothing written, the store
-// as it was.
+// Bad flags (every rank finds them), too little memory on rank 1 alone
+// (mpirun's MPMD form gives it other flags) and a store of another study
+// (rank 0 alone finds it): one message, a non-zero exit, nothing written,
+// the store as it was.
 TEST_F(StudyMpi, BadInputOnAnyRankFailsTheRunWithOneMessage) {
   const std::set<std::string> empty = tree();
   Result r = run_mpi(2, kPlacement + std::vector<std::string>{"--trials", "0", "--out", "bad"});
   EXPECT_EQ(r.rc, 2) << r.err;
   EXPECT_EQ(count(r.err, "nlcwfs: error:"), 1) << r.err;
   EXPECT_TRUE(contains(r.err, "--trials = 0")) << r.err;
+  EXPECT_EQ(tree(), empty);
+
+  const std::vector<std::string> study = kPlacement + std::vector<std::string>{"--out", "bad"};
+  const Started s = start_mpirun(std::vector<std::string>{"-np", "1", NLCWFS_EXE} + study +
+                                     std::vector<std::string>{":", "-np", "1", NLCWFS_EXE} + study +
+                                     std::vector<std::string>{"--max-memory", "1M"},
+                                 "mpmd");
+  r = collect_run(s.pid, s.out, s.err);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(count(r.err, "nlcwfs: error:"), 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "above --max-memory = 1.0 MB")) << "rank 1's message, printed by rank 0: " << r.err;
   EXPECT_EQ(tree(), empty);
 
   ok(kPlacement + std::vector<std::string>{"--out", "st"});
