@@ -195,7 +195,7 @@ void register_study(CLI::App& app) {
 #ifdef NLCWFS_HAVE_MPI
   // Under mpirun only rank 0 speaks: the others' terminal output (bad input
   // included, which every rank finds alike) goes nowhere (study_mpi.hpp).
-  c->preparse_callback([](std::size_t) { quiet_other_ranks(); });
+  c->preparse_callback([](std::size_t) { route_rank_output(); });
 #endif
   c->callback([o, c] {
     if (o->kind == "export") {

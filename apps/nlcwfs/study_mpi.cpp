@@ -275,13 +275,29 @@ int launched_rank() {
   return -1;
 }
 
-void quiet_other_ranks() {
-  if (launched_rank() <= 0) return;
-  const int null = ::open("/dev/null", O_WRONLY);
-  if (null < 0) return;  // then the rank still speaks: noisier, not wrong
-  ::dup2(null, 1);
-  ::dup2(null, 2);
-  ::close(null);
+void route_rank_output() {
+  const int rank = launched_rank();
+  if (rank < 0) return;
+  if (rank > 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null < 0) return;  // then the rank still speaks: noisier, not wrong
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::close(null);
+    return;
+  }
+  if (::isatty(2)) return;
+  // The parent's stderr, if it is a terminal (Linux's /proc names it).
+  char target[256] = {0};
+  const std::string link = "/proc/" + std::to_string(::getppid()) + "/fd/2";
+  const ssize_t n = ::readlink(link.c_str(), target, sizeof target - 1);
+  if (n <= 0) return;
+  const std::string device(target, std::size_t(n));
+  if (device.rfind("/dev/pts/", 0) != 0 && device.rfind("/dev/tty", 0) != 0) return;
+  const int tty = ::open(device.c_str(), O_WRONLY | O_NOCTTY);
+  if (tty < 0) return;
+  if (::isatty(tty)) ::dup2(tty, 2);
+  ::close(tty);
 }
 
 void run_study_over_ranks(const StudySteps& steps, int threads) {
@@ -304,8 +320,10 @@ void run_study_over_ranks(const StudySteps& steps, int threads) {
   const std::vector<std::vector<int>> tasks = steps.tasks(todo, header[1]);
 
   if (mpi.rank() == 0) {
-    Progress progress("point", int(todo.size()));  // every rank's points
-    f = serve(steps, tasks, mpi, threads, progress);
+    {
+      Progress progress("point", int(todo.size()));  // every rank's points; its line ends before the table
+      f = serve(steps, tasks, mpi, threads, progress);
+    }
     for (int r = 1; r < mpi.size(); ++r) send_text(f.encode(), r, kFinish);
     if (f.real()) f.raise();
     steps.finish(todo.size());

@@ -18,9 +18,13 @@ namespace nlcwfs::app {
 // process was not started by one, and then the study runs on threads alone.
 int launched_rank();
 
-// Ranks other than 0 write nothing: their stdout and stderr go to /dev/null.
-// A no-op outside a launcher and on rank 0.
-void quiet_other_ranks();
+// Under a launcher, before anything is printed: ranks other than 0 write
+// nothing (their stdout and stderr go to /dev/null); rank 0, when the
+// launcher that started it (mpirun, its parent) has a terminal on stderr,
+// writes its stderr to that terminal itself, so that its progress line is
+// drawn there (mpirun would pass it on through a pipe, where progress is
+// not drawn: docs/usage.md, "Progress"). A no-op outside a launcher.
+void route_rank_output();
 
 // The study on every rank of MPI_COMM_WORLD, `threads` workers each. Starts
 // and ends MPI. Throws, on every rank, the lowest failing rank's error.

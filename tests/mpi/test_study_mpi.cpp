@@ -66,6 +66,29 @@ class StudyMpi : public CliFixture {
   Started start_mpi(int ranks, const std::vector<std::string>& args, const std::string& tag) {
     return start_mpirun(std::vector<std::string>{"-np", std::to_string(ranks), NLCWFS_EXE} + args, tag);
   }
+  // Any program in work/, waited for.
+  Result run_program(const std::vector<std::string>& argv_s) {
+    Started s;
+    s.out = dir_ / "program.out";
+    s.err = dir_ / "program.err";
+    std::vector<std::string> copy = argv_s;
+    std::vector<char*> argv;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addchdir_np(&fa, work_.c_str());
+    const int e = posix_spawn(&s.pid, argv[0], &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (e != 0) {
+      ADD_FAILURE() << "cannot start " << argv_s[0] << ": " << std::strerror(e);
+      return {};
+    }
+    return collect_run(s.pid, s.out, s.err);
+  }
   Result run_mpi(int ranks, const std::vector<std::string>& args) {
     const Started s = start_mpi(ranks, args, "mpi");
     return collect_run(s.pid, s.out, s.err);
@@ -145,6 +168,18 @@ TEST_F(StudyMpi, TwoRanksOfTwoThreadsOnAZmap) {
   for (const auto& e : fs::directory_iterator(work_)) top.insert(e.path().filename().string());
   EXPECT_EQ(top, (std::set<std::string>{"threads", "threads.sqlite", "ranks", "ranks.sqlite"}))
       << "no rank leaves anything else";
+}
+
+// Rank 0 draws the progress of every rank's points on mpirun's terminal
+// (a pseudo-terminal made by script(1)); rank 1 draws nothing.
+TEST_F(StudyMpi, ProgressOnMpirunsTerminalCountsEveryRank) {
+  std::string command = std::string(NLCWFS_MPIEXEC) + " --oversubscribe -np 2 " + NLCWFS_EXE;
+  for (const std::string& a : kPlacement + std::vector<std::string>{"--threads", "1", "--out", "tty"}) command += " " + a;
+  const Result r = run_program({"/usr/bin/script", "-qec", command, "/dev/null"});
+  EXPECT_EQ(r.rc, 0) << r.out << r.err;
+  EXPECT_EQ(count(r.out, "point 60/60"), 1) << r.out;
+  EXPECT_EQ(count(r.out, "point 1/60"), 1) << "one progress line, rank 0's: " << r.out;
+  EXPECT_TRUE(contains(r.out, "results in tty/")) << r.out;
 }
 
 // SIGTERM to mpirun (what a batch system sends when a job's time is up):
