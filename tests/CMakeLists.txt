@@ -1,5 +1,6 @@
 # One GoogleTest executable per test file; the CTest label is the folder name
-# (model, fixed, hls, vendor, cli; testbench/ adds rtl and cycles).
+# (model, fixed, hls, vendor, cli, and mpi in an NLCWFS_MPI build; testbench/
+# adds rtl and cycles).
 # nlcwfs_tests_<label>: builds that label's executables (scripts/sanitize.sh
 # builds three labels' in one parallel make).
 function(nlcwfs_add_tests label)
