@@ -9,6 +9,8 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
+#include <exception>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <stdexcept>
@@ -74,7 +76,11 @@ Failure attempt(F&& f) {
 }
 
 // MPI from MPI_Init to MPI_Finalize. Only the thread that made it calls MPI
-// (MPI_THREAD_FUNNELED); the workers hand their points to it.
+// (MPI_THREAD_FUNNELED); the workers hand their points to it. Every rank
+// calls end() at the same step; an exception that leaves a rank before that
+// (one the ranks did not agree on) skips MPI_Finalize, which would wait for
+// the others forever: the rank exits, and mpirun then ends the job (rank 0
+// removes its partial folder on the SIGTERM it gets).
 class MpiSession {
  public:
   MpiSession() {
@@ -84,7 +90,13 @@ class MpiSession {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
   }
-  ~MpiSession() { MPI_Finalize(); }
+  ~MpiSession() {
+    if (!ended_ && std::uncaught_exceptions() == 0) end();
+  }
+  void end() {
+    if (!ended_) MPI_Finalize();
+    ended_ = true;
+  }
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
   int rank() const { return rank_; }
@@ -92,6 +104,7 @@ class MpiSession {
 
  private:
   int rank_ = 0, size_ = 1;
+  bool ended_ = false;
 };
 
 void send_text(const std::string& text, int to, int tag) {
@@ -169,11 +182,14 @@ void pause_briefly() { std::this_thread::sleep_for(std::chrono::milliseconds(1))
 // of the lowest rank that had one.
 Failure serve(const StudySteps& steps, const std::vector<std::vector<int>>& tasks, const MpiSession& mpi,
               int threads, Progress& progress) {
-  Share share(steps, tasks, mpi, threads, [&](int i, const PointResult& p) {
-    steps.commit(i, p);
-    progress.step();
-  });
   std::vector<Failure> by_rank(std::size_t(mpi.size()));
+  std::unique_ptr<Share> share;
+  by_rank[0] = attempt([&] {
+    share = std::make_unique<Share>(steps, tasks, mpi, threads, [&](int i, const PointResult& p) {
+      steps.commit(i, p);
+      progress.step();
+    });
+  });
   std::vector<bool> done(std::size_t(mpi.size()), false);
   int waiting = mpi.size() - 1;
   bool stopped = false, store_failed = false;
@@ -182,11 +198,11 @@ Failure serve(const StudySteps& steps, const std::vector<std::vector<int>>& task
       if (f.real()) return true;
     return false;
   };
-  bool own_done = false;
+  bool own_done = !share;  // its workers did not start
   while (waiting > 0 || !own_done) {
-    if (!own_done && share.done()) {
+    if (!own_done && share->done()) {
       own_done = true;
-      if (share.failure().real()) by_rank[0] = share.failure();
+      if (share->failure().real()) by_rank[0] = share->failure();
     }
     int flag = 0;
     MPI_Status st;
@@ -215,13 +231,13 @@ Failure serve(const StudySteps& steps, const std::vector<std::vector<int>>& task
       pause_briefly();
     }
     if (failed() && !stopped) {
-      share.stop();
+      if (share) share->stop();
       for (int r = 1; r < mpi.size(); ++r)
         if (!done[std::size_t(r)]) send_text("", r, kStop);
       stopped = true;
     }
   }
-  share.finish();
+  if (share) share->finish();
   for (const Failure& f : by_rank)
     if (f.real()) return f;
   return {};
@@ -234,32 +250,41 @@ Failure feed(const StudySteps& steps, const std::vector<std::vector<int>>& tasks
   std::mutex mutex;
   std::condition_variable ready;
   std::deque<PointPacket> queue;
-  Share share(steps, tasks, mpi, threads, [&](int i, const PointResult& p) {
-    PointPacket packet;
-    packet.point = i;
-    packet.result = p;
-    std::lock_guard<std::mutex> lock(mutex);
-    queue.push_back(packet);
-    ready.notify_one();
+  std::unique_ptr<Share> share;
+  // Whatever fails here, on this thread or on a worker, is told to rank 0.
+  Failure mine = attempt([&] {
+    share = std::make_unique<Share>(steps, tasks, mpi, threads, [&](int i, const PointResult& p) {
+      PointPacket packet;
+      packet.point = i;
+      packet.result = p;
+      std::lock_guard<std::mutex> lock(mutex);
+      queue.push_back(packet);
+      ready.notify_one();
+    });
+    for (;;) {
+      const bool finished = share->done();  // before the drain: its last points are queued by then
+      std::deque<PointPacket> batch;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        if (queue.empty() && !finished) ready.wait_for(lock, std::chrono::milliseconds(2));
+        batch.swap(queue);
+      }
+      for (PointPacket& p : batch) MPI_Send(&p, int(sizeof p), MPI_BYTE, 0, kPoint, MPI_COMM_WORLD);
+      int flag = 0;
+      MPI_Iprobe(0, kStop, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+      if (flag) {
+        MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        share->stop();
+      }
+      if (finished && batch.empty()) break;
+    }
   });
-  for (;;) {
-    const bool finished = share.done();  // before the drain: its last points are queued by then
-    std::deque<PointPacket> batch;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      if (queue.empty() && !finished) ready.wait_for(lock, std::chrono::milliseconds(2));
-      batch.swap(queue);
-    }
-    for (PointPacket& p : batch) MPI_Send(&p, int(sizeof p), MPI_BYTE, 0, kPoint, MPI_COMM_WORLD);
-    int flag = 0;
-    MPI_Iprobe(0, kStop, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
-    if (flag) {
-      MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      share.stop();
-    }
-    if (finished && batch.empty()) break;
+  if (share) {
+    share->stop();  // a no-op once its workers are done; else (this thread failed) they stop
+    const Failure workers = share->finish();
+    if (!mine.real()) mine = workers;
   }
-  send_text(share.finish().encode(), 0, kDone);
+  send_text(mine.encode(), 0, kDone);
   for (;;) {  // a stop sent before rank 0 saw our end is read and dropped here
     int tag = 0;
     const std::string text = receive_text(0, &tag);
@@ -302,15 +327,20 @@ void route_rank_output() {
 
 void run_study_over_ranks(const StudySteps& steps, int threads) {
   MpiSession mpi;
+  // A failure every rank agreed on ends MPI on every rank, then is thrown.
+  auto stop_if = [&mpi](const Failure& f) {
+    if (!f.real()) return;
+    mpi.end();
+    f.raise();
+  };
   // Every rank prepares (bad input is found alike everywhere, memory per
   // node); rank 0 then opens the folder and the store, and only if all
   // ranks are ready, so a failing rank leaves the store as it was.
-  Failure f = agree(attempt([&] { steps.prepare(threads); }), mpi);
-  if (f.real()) f.raise();
+  stop_if(agree(attempt([&] { steps.prepare(threads); }), mpi));
   std::vector<int> todo;
+  Failure f;
   if (mpi.rank() == 0) f = attempt([&] { todo = steps.open(); });
-  f = agree(f, mpi);
-  if (f.real()) f.raise();
+  stop_if(agree(f, mpi));
   // The points to do and the grouping are rank 0's, so every rank deals the
   // same tasks even if their --threads defaults (the cores) differ.
   int header[2] = {int(todo.size()), threads * mpi.size()};
@@ -325,12 +355,14 @@ void run_study_over_ranks(const StudySteps& steps, int threads) {
       f = serve(steps, tasks, mpi, threads, progress);
     }
     for (int r = 1; r < mpi.size(); ++r) send_text(f.encode(), r, kFinish);
-    if (f.real()) f.raise();
-    steps.finish(todo.size());
   } else {
     f = feed(steps, tasks, mpi, threads);
-    if (f.real()) f.raise();
   }
+  // Every point is in the store, or every rank knows the failure: MPI ends
+  // here on all, and rank 0 writes the files with MPI behind it.
+  stop_if(f);
+  mpi.end();
+  if (mpi.rank() == 0) steps.finish(todo.size());
 }
 
 }  // namespace nlcwfs::app
