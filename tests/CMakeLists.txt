@@ -1,5 +1,6 @@
 # One GoogleTest executable per test file; the CTest label is the folder name
-# (model, fixed, hls, vendor, cli; testbench/ adds rtl and cycles).
+# (model, fixed, hls, vendor, cli, and mpi in an NLCWFS_MPI build; testbench/
+# adds rtl and cycles).
 # nlcwfs_tests_<label>: builds that label's executables (scripts/sanitize.sh
 # builds three labels' in one parallel make).
 function(nlcwfs_add_tests label)
@@ -12,13 +13,16 @@ function(nlcwfs_add_tests label)
     target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main nlcwfs_warnings ${ARGN})
     target_compile_definitions(${name} PRIVATE NLCWFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_compile_definitions(${name} PRIVATE NLCWFS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    if(label STREQUAL "cli")
+    if(label STREQUAL "cli" OR label STREQUAL "mpi")
       # The command-line tests run the real `nlcwfs` binary.
       target_compile_definitions(${name} PRIVATE NLCWFS_EXE="$<TARGET_FILE:nlcwfs>")
       add_dependencies(${name} nlcwfs)
       if(TARGET nlcwfs_cosim)
         target_compile_definitions(${name} PRIVATE NLCWFS_HAVE_VERILATOR=1)
       endif()
+    endif()
+    if(label STREQUAL "mpi")
+      target_compile_definitions(${name} PRIVATE NLCWFS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
     endif()
     set(fixture "")
     if(name STREQUAL "test_hls_top_cxx14")
@@ -32,6 +36,12 @@ nlcwfs_add_tests(model nlcwfs_model)
 nlcwfs_add_tests(fixed nlcwfs_fixedpoint)
 nlcwfs_add_tests(cli nlcwfs_io nlcwfs_model)
 nlcwfs_add_tests(hls nlcwfs_hls)
+# The mpi label (tests/mpi/): studies under mpirun against threaded runs,
+# only in a build with NLCWFS_MPI.
+if(NLCWFS_MPI)
+  find_package(SQLite3 REQUIRED)  # the tests read the store's rows
+  nlcwfs_add_tests(mpi nlcwfs_io SQLite::SQLite3)
+endif()
 # The labels the sanitizer job runs, in one target.
 add_custom_target(nlcwfs_tests_sanitized)
 add_dependencies(nlcwfs_tests_sanitized nlcwfs_tests_fixed nlcwfs_tests_hls nlcwfs_tests_model)
