@@ -16,7 +16,7 @@
 // (amplitude_relax), mom=B (momentum), amom=B (momentum_adaptive_max),
 // hb=B (heavy_ball), gsstep (change_of_gs_step); tie: start from the
 // transport-of-intensity phase of the near pair (this file, tie_phase).
-// A label alone is the default loop.
+// A label alone is the plain loop (GsConfig::plain_loop()).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -145,7 +145,8 @@ int run(const Options& o) {
                o.screens, static_cast<unsigned long long>(o.seed));
   const std::vector<Measurement> screens = bench::issue9_screens(setup, r0, o.oversample, o.screens, o.seed, o.fft);
 
-  GsConfig base;
+  // The methods are named against the plain loop ("baseline").
+  GsConfig base = GsConfig::plain_loop();
   base.fft = o.fft;
   const double loop_passes = 2.0 * double(setup.planes.size() + 1);
   std::printf("| method | mean loops | not converged in %d | WFE mean / median (nm) | wrapped mean (nm) | failed unwraps | FFT passes per frame |\n",

@@ -110,7 +110,7 @@ int run(const Options& o) {
   const std::vector<Measurement> screens = bench::issue9_screens(setup, r0, o.oversample, o.screens, o.seed, o.fft);
   std::fprintf(stderr, "%s, K = %d, N = %d, %d screens from seed %llu\n", o.config.c_str(), o.oversample,
                setup.grid.n, o.screens, static_cast<unsigned long long>(o.seed));
-  GsConfig cfg;
+  GsConfig cfg = GsConfig::plain_loop();  // --pupamp and --relax choose the variants
   cfg.fft = o.fft;
   cfg.pupil_amplitude = o.pupamp;
   cfg.amplitude_relax = o.relax;

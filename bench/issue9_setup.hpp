@@ -1,6 +1,6 @@
 // The sensors of issue 9's configurations, shared by bench_gs_methods and
 // bench_hls_plane_order: the design calculator at D/r0 = 8 ("default", its
-// own planes -Zn, +Zn, -Zf, +Zf) or 4 ("paper", planes -47, 47, -180,
+// planes listed -Zn, +Zn, -Zf, +Zf) or 4 ("paper", planes -47, 47, -180,
 // 180 km, grid and crop fitted to the farthest), 4 px per r0, 532 nm,
 // D = 0.5 m; and its screens (seed, seed + 1, ...) measured as `nlcwfs
 // reconstruct` measures them (model/measurement, simulate_measurement).
@@ -26,6 +26,9 @@ inline SensorSetup issue9_setup(const std::string& config, double& r0) {
   in.d_r0 = config == "paper" ? 4.0 : 8.0;
   Design d = design_sensor(in);
   SensorSetup s = sensor_from_design(d, in);
+  // The benches' plane indices (0 = -Zn, 1 = +Zn, 2 = -Zf, 3 = +Zf) are the
+  // paper's order, not the design calculator's loop order (+Zf first).
+  s.planes = {-d.z_near, d.z_near, -d.z_far, d.z_far};
   if (config == "paper") {
     s.planes = {-47e3, 47e3, -180e3, 180e3};
     fit_grid(d, in, 180e3);

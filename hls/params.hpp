@@ -204,7 +204,7 @@ using WordParams = Params<N, DataBits, CoefBits>;  // data and coefficient width
 // The default widths with the GS variant units (pupil-amplitude reset, relaxed replacement).
 template <int N>
 using VariantParams = Params<N, 18, 18, 16, kAllStages, 0, true>;
-using TopParams = DefaultParams<128>;  // the synthesis top, hls/top.cpp
+using TopParams = VariantParams<128>;  // the synthesis top, hls/top.cpp: the default method needs the variant units
 
 // ---------------------------------------------------------------- config --
 // Convergence threshold and 1/n_pupil are generated words (hls/gen/).

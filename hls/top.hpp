@@ -1,12 +1,15 @@
 // The synthesis top of the fixed-point kernel (hls/top.cpp): one concrete,
 // non-template function for the default parameters, TopParams = N 128, at
-// most 8 planes, 18-bit data, 18-bit coefficients, 16 CORDIC iterations.
+// most 8 planes, 18-bit data, 18-bit coefficients, 16 CORDIC iterations, with
+// the GS variant units (pupil-amplitude reset, relaxed replacement: the
+// default method, docs/results.md "What became default, and what did not").
 //
 // Ports (the INTERFACE pragmas are in hls/top.cpp):
 //   intensity  AXI4-Stream in, 16-bit detector words, TLAST on each plane's last
 //   phase      AXI4-Stream out, 16-bit pupil phase in turns, TLAST on the last
 //   metric     AXI4-Stream out, the 64-bit convergence metric of each loop
-//   config     AXI4-Lite: planes, max_iter, crop, tol_sq_n, 1/n_pupil, n_pupil
+//   config     AXI4-Lite: planes, max_iter, crop, tol_sq_n, 1/n_pupil, n_pupil,
+//              pupil_amplitude, relax
 //   twiddle, transfer, pupil   memory ports (BRAM interfaces) holding the
 //              generator's tables (hls/gen/): they depend on the sensor
 //              setup, which an instrument changes at run time

@@ -70,7 +70,7 @@ int next_smooth_size(int v) {
   }
 }
 
-std::vector<double> Design::planes() const { return {-z_near, z_near, -z_far, z_far}; }
+std::vector<double> Design::planes() const { return {z_far, -z_far, z_near, -z_near}; }
 
 // Derived lengths must be finite and normal: an overflow (D = 1e308) or an
 // underflow to 0 would pass for a value and end as a plane at the pupil or a

@@ -38,8 +38,10 @@ struct Design {
   int n = 0;              // grid size (power of two)
   std::vector<std::string> warnings;
 
-  // Symmetric four planes in the paper's default loop order P1, P2, P3, P4:
-  // -Z_near, +Z_near, -Z_far, +Z_far.
+  // Symmetric four planes in loop order, far planes first: +Z_far, -Z_far,
+  // +Z_near, -Z_near (the paper lists them -Z_near, +Z_near, -Z_far, +Z_far;
+  // this order takes fewer loops on both engines, docs/results.md, "What
+  // became default, and what did not").
   std::vector<double> planes() const;
 };
 

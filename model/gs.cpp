@@ -32,6 +32,13 @@ void GsConfig::validate() const {
     throw std::invalid_argument("heavy ball = " + format_g(heavy_ball) + ": must be in (-1, 1)");
 }
 
+GsConfig GsConfig::plain_loop() {
+  GsConfig g;
+  g.pupil_amplitude = false;
+  g.amplitude_relax = 1.0;
+  return g;
+}
+
 std::string GsConfig::variant_in_use() const {
   if (!order.empty()) return "order";
   if (replace_whole_grid) return "replace_whole_grid";

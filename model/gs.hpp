@@ -25,14 +25,22 @@
 namespace nlcwfs {
 
 struct GsConfig {
+  // The default relaxation of the amplitude replacement (docs/results.md,
+  // "What became default, and what did not"). In the kernel it is the Q1.16
+  // word KernelConfig::relax_word(kDefaultRelax).
+  static constexpr double kDefaultRelax = 1.2;
+
   double tol = 1e-9;   // RMS wavefront change between loops that ends the loop, m
   int max_iter = 20;
   FftBackend fft = FftBackend::kiss;
 
-  // Variants of the loop (issue 9), all opt-in: the defaults are the plain
-  // loop above, bit for bit. docs/results.md, "GS loop variants", measures
-  // each. pupil_amplitude and amplitude_relax are also in hls/ and rtl/ (the
-  // GS variant units, docs/architecture.md section 5); hls::reconstruct_fixed
+  // Variants of the loop (issue 9). docs/results.md, "GS loop variants",
+  // measures each. The default is the product's method (docs/results.md,
+  // "What became default, and what did not"): the pupil amplitude reset with
+  // the relaxed replacement, on the design calculator's far-first plane list
+  // (model/design.hpp); plain_loop() is the plain loop above, bit for bit.
+  // pupil_amplitude and amplitude_relax are also in hls/ and rtl/ (the GS
+  // variant units, docs/architecture.md section 5); hls::reconstruct_fixed
   // refuses the others (variant_in_use()).
   //
   // Loop order: the setup's plane indices (0-based) in the order the loop
@@ -44,10 +52,10 @@ struct GsConfig {
   bool replace_whole_grid = false;
   // The pupil amplitude reset to the start amplitude every loop (true), or
   // kept as propagated (false).
-  bool pupil_amplitude = false;
+  bool pupil_amplitude = true;
   // Relaxed replacement |U| := max(0, |U| + amplitude_relax (A - |U|)), phase
   // kept; 1 is the plain projection. In (0, 2).
-  double amplitude_relax = 1.0;
+  double amplitude_relax = kDefaultRelax;
   // Momentum on the pupil phase: phi := phi_GS + momentum wrap(phi_GS - phi_prev),
   // phi_prev the loop's input. In (-1, 2).
   double momentum = 0.0;
@@ -60,6 +68,10 @@ struct GsConfig {
   // The convergence test on the GS step wrap(phi_GS - phi_prev) (true) or on
   // the change of the estimate, momentum included (false).
   bool change_of_gs_step = false;
+
+  // The plain loop: every variant off (the defaults before issue 9's method
+  // became the default); its results are the old default's bit for bit.
+  static GsConfig plain_loop();
 
   void validate() const;
   // The first variant field set away from the plain loop ("order",

@@ -30,7 +30,8 @@
 // (rtl/nlcwfs_tail.sv, registers RELAX and VARIANTS), a0 / K_n after the
 // start amplitude (rtl/nlcwfs_a0_gain.sv). They add 8 cycles to every pass
 // and 19 to the load whether a frame uses them or not; without them a frame
-// that asks for a variant is a bad configuration.
+// that asks for a variant is a bad configuration. On by default: the default
+// method uses them (docs/results.md, "What became default, and what did not").
 module nlcwfs_top #(
   parameter int unsigned Log2N        = 7,
   parameter int unsigned MaxPlanes    = 8,
@@ -43,7 +44,7 @@ module nlcwfs_top #(
   parameter int unsigned SqrtGuard    = 2,
   parameter int unsigned GainW        = 18,
   parameter int unsigned MulLatency   = 3,
-  parameter bit          VariantUnits = 1'b0,
+  parameter bit          VariantUnits = 1'b1,
   parameter logic [31:0] FwdGrow      = 32'hffff_ffff,
   parameter logic [31:0] InvGrow      = 32'h0,
   parameter              TwiddleFile  = "",

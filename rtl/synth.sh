@@ -5,8 +5,8 @@
 #   bash rtl/synth.sh [--n N] [--lanes L] [--variants on|off] [--module NAME] [--build DIR] [--keep DIR]
 #
 # --variants on builds the GS variant units (VariantUnits = 1: the relaxed
-# replacement and the pupil-amplitude reset, docs/architecture.md section 5);
-# the default is off, the plain loop.
+# replacement and the pupil-amplitude reset, docs/architecture.md section 5),
+# the default as in the top; off builds the plain loop (VariantUnits = 0).
 #
 # The ROMs load the table generator's files from DIR/hls/generated (DIR: the
 # CMake build, default build/; the generator target is built when the files
@@ -20,7 +20,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 n=128
 lanes=1
-variants=off
+variants=on
+variants_given=no
 module=nlcwfs_top
 build=${NLCWFS_BUILD_DIR:-$root/build}
 keep=""
@@ -35,7 +36,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --n) n=${2:-}; shift 2 ;;
     --lanes) lanes=${2:-}; shift 2 ;;
-    --variants) variants=${2:-}; shift 2 ;;
+    --variants) variants=${2:-}; variants_given=yes; shift 2 ;;
     --module) module=${2:-}; shift 2 ;;
     --build) build=${2:-}; shift 2 ;;
     --keep) keep=${2:-}; shift 2 ;;
@@ -73,9 +74,12 @@ params=""
 has() { grep -Eq "parameter[^;]*\\b$1\\b" "$src"; }
 has Log2N && params="$params -set Log2N $log2n"
 has Lanes && params="$params -set Lanes $lanes"
-if [ "$variants" = on ]; then
-  has VariantUnits || die "--variants on: $module has no VariantUnits parameter"
+if ! has VariantUnits; then
+  [ "$variants_given" = no ] || die "--variants $variants: $module has no VariantUnits parameter"
+elif [ "$variants" = on ]; then
   params="$params -set VariantUnits 1"
+else
+  params="$params -set VariantUnits 0"
 fi
 has TwiddleFile && params="$params -set TwiddleFile \"$twiddle\""
 has CordicFile && params="$params -set CordicFile \"$cordic\""

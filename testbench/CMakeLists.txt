@@ -85,7 +85,7 @@ endfunction()
 # the N = 32 top with the GS variant units (VariantUnits, hls::VariantParams;
 # the VARIANTS and RELAX registers).
 set(NLCWFS_HLS_GEN ${PROJECT_BINARY_DIR}/hls/generated)
-set(NLCWFS_RTL_TOPS "32:5:default_dr4:0:" "128:7:default_dr8:0:" "32:5:default_dr4:1:v")
+set(NLCWFS_RTL_TOPS "32:5:default_dr4:0:" "128:7:default_dr8:1:" "32:5:default_dr4:1:v")
 nlcwfs_rtl_library(nlcwfs_rtl_tops)
 add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
 foreach(top ${NLCWFS_RTL_TOPS})

@@ -31,6 +31,8 @@ struct CompareOptions {
   bool sweep = false;
   CLI::Option* dr0 = nullptr;
   CLI::Option* oversample = nullptr;
+  CLI::Option* pupamp = nullptr;  // --pupil-amplitude, --relax: refused with --sweep-bits
+  CLI::Option* relax = nullptr;
 };
 
 void write_json(const OutputFolder& folder, const std::string& name, const json& j) {
@@ -126,12 +128,21 @@ void run_sweep_command(const CompareOptions& o) {
     throw std::invalid_argument(o.widths.given_name() +
                                 ": not used with --sweep-bits (the sweep runs every built width); allowed: one or the "
                                 "other");
+  // The width sweep's kernels have no GS variant units: the sweep runs the
+  // plain loop on both engines (docs/usage.md, "compare").
+  if (o.pupamp->count() > 0 || o.relax->count() > 0)
+    throw std::invalid_argument(std::string(o.pupamp->count() > 0 ? "--pupil-amplitude" : "--relax") +
+                                ": not used with --sweep-bits (the sweep runs the plain loop: its kernels have no "
+                                "GS variant units); allowed: one or the other");
+  SensorOptions plain = o.sensor;
+  plain.pupil_amplitude = "off";
+  plain.relax = 1.0;
   std::vector<double> d_r0s{4, 8};
   std::vector<int> ks{1, 4};
   if (o.dr0->count() > 0) d_r0s = {o.sensor.d_r0};
   if (o.oversample->count() > 0) ks = {o.sensor.oversample};
   OutputFolder folder(o.out.out);
-  const json j = run_sweep(o.sensor, d_r0s, ks);
+  const json j = run_sweep(plain, d_r0s, ks);
   bool any_converged = false;
   for (const json& c : j["configurations"]) any_converged = any_converged || c["double"]["converged"].get<int>() > 0;
   for (const bool cordic : {false, true}) {
@@ -155,7 +166,7 @@ void run_sweep_command(const CompareOptions& o) {
 // One configuration, the given widths.
 void run_compare(const CompareOptions& o) {
   const GsConfig gs = o.sensor.gs();
-  check_fixed_supported(o.sensor.setup().grid.n, o.widths.widths);  // before any simulation work
+  check_fixed_supported(o.sensor.setup().grid.n, o.widths.widths, gs);  // before any simulation work
   OutputFolder folder(o.out.out);
   const Simulation sim = simulate_screens(o.sensor);
   const Reconstruction dbl = reconstruct_screens(sim, gs);
@@ -187,6 +198,8 @@ void register_compare(CLI::App& app) {
               "(--dr0, --oversample: only that value)");
   o->dr0 = c->get_option("--dr0");
   o->oversample = c->get_option("--oversample");
+  o->pupamp = c->get_option("--pupil-amplitude");
+  o->relax = c->get_option("--relax");
   o->out.out = "compare";
   c->callback([o] { o->sweep ? run_sweep_command(*o) : run_compare(*o); });
 }

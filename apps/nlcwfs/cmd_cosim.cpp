@@ -5,6 +5,7 @@
 // not), the cycles per loop against the bound 2 (P + 1) N^2, the loops, the
 // cycles and time of a frame at an assumed 250 MHz clock, and the residual
 // WFE of the RTL's phase and of the C model's against the truth. --json keys:
+// pupil_amplitude, relax, variant_units (the top with the GS variant units),
 // bit_exact, first_difference, cycles_per_iteration,
 // bound_cycles_per_iteration, ratio_to_bound, cycles_per_frame, iterations,
 // frame_time_ms_at_250mhz, rms_wfe_nm, fixed_rms_wfe_nm, per_screen.
@@ -83,7 +84,12 @@ void run_cosim(const CosimOptions& o) {
     throw std::invalid_argument("cosim: grid n = " + std::to_string(n) + ": the RTL is built for n = " + sizes +
                                 " (--n, or a design that gives one of them)");
   }
-  const hls::TableWords tables = hls::generate_tables(hls::table_spec(setup, gs, hls::FixedWidths()));
+  // The GS variants of the config (by default the pupil amplitude reset and
+  // the relaxed replacement) go into the kernel config; the RTL top and the
+  // C model instance are the ones with the variant units wherever the config
+  // needs them, and at N = 128 always (that top has them).
+  const hls::TableWords tables = hls::host_tables(setup, gs, hls::FixedWidths());
+  const bool variant_units = cosim::rtl_variant_units(n, tables.config.variant_in_use());
   const Simulation sim = simulate_screens(o.sensor);
 
   json per_screen = json::array();
@@ -97,8 +103,9 @@ void run_cosim(const CosimOptions& o) {
     long clamped = 0;
     const std::vector<std::uint16_t> words =
         hls::to_detector_words(setup, m.intensities, hls::auto_gain(setup, m.intensities), &clamped);
-    const cosim::ModelResult c = cosim::run_c_model(tables, words);
+    const cosim::ModelResult c = cosim::run_c_model(tables, words, variant_units);
     cosim::RtlOptions opt;
+    opt.variant_units = variant_units;
     opt.stall_in = o.stall_in;
     opt.stall_out = o.stall_out;
     opt.seed = sim.seeds[s];
@@ -149,6 +156,9 @@ void run_cosim(const CosimOptions& o) {
   const double k = static_cast<double>(sim.screens.size());
   const json j = {{"n", n},
                   {"planes", setup.planes.size()},
+                  {"pupil_amplitude", gs.pupil_amplitude},
+                  {"relax", gs.amplitude_relax},
+                  {"variant_units", variant_units},
                   {"screens", sim.screens.size()},
                   {"bit_exact", all_exact},
                   {"first_difference", first_difference},

@@ -27,7 +27,7 @@ void run_design(const DesignOptions& o) {
                 j["fresnel_near"].get<double>());
     std::printf("  Z_far  = 0.106 D^2/lambda %11.1f m   Fresnel number %.4g\n", z_far,
                 j["fresnel_far"].get<double>());
-    std::printf("  planes (loop order P1..P4): %g, %g, %g, %g m\n", -z_near, z_near, -z_far, z_far);
+    std::printf("  planes (loop order P1..P4): %g, %g, %g, %g m\n", z_far, -z_far, z_near, -z_near);
     std::printf("  pitch dx = r0/%g          %12.6g m   pupil %.1f px\n", o.px_per_r0, dx, pupil_px);
     std::printf("  far-plane beam            %12.4g m   detector %d px, grid N = %d\n", far_beam_m, detector_px, n);
     std::printf("  same Fresnel numbers at lambda = %g m:\n      D (m)     Z_near (m)      Z_far (m)\n",

@@ -38,9 +38,9 @@ void run_reconstruct(const ReconstructOptions& o, bool save_simulation) {
   const bool fixed = o.engine == "fixed";
   const GsConfig gs = o.sensor.gs();
   // Reject an unsupported size or widths before any simulation work.
-  if (fixed && o.in.empty()) check_fixed_supported(o.sensor.setup().grid.n, o.widths.widths);
+  if (fixed && o.in.empty()) check_fixed_supported(o.sensor.setup().grid.n, o.widths.widths, gs);
   const ScreenStream st = o.in.empty() ? simulated_stream(o.sensor) : folder_stream(o.in);
-  if (fixed) check_fixed_supported(st.setup.grid.n, o.widths.widths);
+  if (fixed) check_fixed_supported(st.setup.grid.n, o.widths.widths, gs);
   check_workers_memory(st.setup, o.in.empty() ? o.sensor.oversample : 0, true, o.threads);
   const Field start = o.initial.empty() ? Field() : initial_field(st.setup, o.initial);
   OutputFolder folder(o.out.out);

@@ -182,6 +182,8 @@ json run_sweep(const SensorOptions& base, const std::vector<double>& d_r0s, cons
            {"px_per_r0", base.px_per_r0},
            {"tol_m", base.tol},
            {"max_iter", base.max_iter},
+           {"pupil_amplitude", gs.pupil_amplitude},
+           {"relax", gs.amplitude_relax},
            {"configurations", json::array()}};
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const SensorOptions& o = configs[c];

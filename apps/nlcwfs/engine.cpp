@@ -8,6 +8,8 @@
 
 #include "apps/nlcwfs/progress.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
+#include "hls/host/host_run.hpp"
+#include "model/field.hpp"
 
 namespace nlcwfs::app {
 
@@ -43,7 +45,9 @@ void check_engine_options(const std::string& engine, const WidthFlags& w, const 
                                 ": the fixed engine always starts from a flat phase; allowed with --engine double");
 }
 
-void check_fixed_supported(int n, const hls::FixedWidths& w) {
+namespace {
+
+void check_plain_supported(int n, const hls::FixedWidths& w) {
   if (hls::supported(n, w)) return;
   std::string sizes;
   for (int s : hls::supported_sizes())
@@ -69,9 +73,23 @@ void check_fixed_supported(int n, const hls::FixedWidths& w) {
   throw std::invalid_argument(msg);
 }
 
+}  // namespace
+
+void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs) {
+  check_plain_supported(n, w);
+  const bool variants = gs.pupil_amplitude || hls::KernelConfig::relax_word(gs.amplitude_relax) !=
+                                                  hls::KernelConfig::kRelaxOne;
+  if (variants && !hls::find_instance(n, w, true))
+    throw std::invalid_argument("fixed engine: the GS variants (--pupil-amplitude " +
+                                std::string(gs.pupil_amplitude ? "on" : "off") + ", --relax " +
+                                format_g(gs.amplitude_relax) + ") are built at the default widths only (18/18/16), "
+                                "not with " + hls::widths_text(w) +
+                                "; allowed: the default widths, or --pupil-amplitude off --relax 1 (the plain loop)");
+}
+
 Reconstruction reconstruct_screens_fixed(const Simulation& sim, const GsConfig& gs, const hls::FixedWidths& w,
                                          const std::string& progress_label) {
-  check_fixed_supported(sim.setup.grid.n, w);
+  check_fixed_supported(sim.setup.grid.n, w, gs);
   Reconstruction out;
   out.engine = "fixed";
   out.data_bits = w.data_bits;

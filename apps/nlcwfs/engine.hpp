@@ -38,8 +38,10 @@ void check_engine_options(const std::string& engine, const WidthFlags& w, const 
 
 // Throws std::invalid_argument when no fixed-point kernel is built for grid
 // size n and these widths, naming what is allowed (the sizes built for the
-// widths, the widths built at n).
-void check_fixed_supported(int n, const hls::FixedWidths& w);
+// widths, the widths built at n); and when gs uses the GS variants (the
+// default method does) and no kernel with the variant units is built there,
+// naming the opt-out (--pupil-amplitude off --relax 1, the plain loop).
+void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs);
 
 // Every screen of sim through the fixed-point C model (flat start), scored
 // like the double engine when the simulation has truth. progress_label

@@ -21,7 +21,7 @@ void add_sensor_flags(CLI::App* c, SensorOptions& o) {
   add_integer(c, "--n", o.n, "Grid size N (0: from the design calculator)", 0, kMaxGrid, even_or_zero,
               "0 (the design's grid) or an even number from 8 to " + std::to_string(kMaxGrid));
   add_list(c, "--planes", o.planes,
-           "Plane distances z in m, comma-separated, in loop order (default: -Z_near,+Z_near,-Z_far,+Z_far)",
+           "Plane distances z in m, comma-separated, in loop order (default: +Z_far,-Z_far,+Z_near,-Z_near)",
            Bounds::any());
   add_integer(c, "--detector", o.detector_px, "Detector crop side in px (-1: design, 0: whole grid)", -1, kMaxGrid,
               detector_side, "-1 (the design's crop), 0 (the whole grid) or an even number of px up to n");
@@ -34,6 +34,10 @@ void add_sensor_flags(CLI::App* c, SensorOptions& o) {
   add_real(c, "--read-noise", o.read_noise, "Gaussian read noise, e- RMS", Bounds::at_least(0.0));
   add_real(c, "--tol", o.tol, "GS tolerance: RMS wavefront change, m", Bounds::at_least(0.0));
   add_integer(c, "--max-iter", o.max_iter, "GS maximum iterations", 1, 100000);
+  add_text(c, "--pupil-amplitude", o.pupil_amplitude,
+           "GS: reset the pupil amplitude every loop, on or off (off with --relax 1: the plain loop)");
+  add_real(c, "--relax", o.relax, "GS: relaxation r of the amplitude replacement |U| + r (A - |U|), in (0, 2)",
+           Bounds::positive(2.0));
   add_text(c, "--fft", o.fft, "FFT backend: kiss or fftw");
   add_real(c, "--L0", o.L0, "Outer scale, m (0: Kolmogorov)", Bounds::at_least(0.0));
   add_real(c, "--l0", o.l0, "Inner scale, m (0: none)", Bounds::at_least(0.0));

@@ -1,8 +1,9 @@
 // The sensor flags that several subcommands share, and what they build: the
 // design, the sensor setup, the GS configuration. Defaults are the main job's
 // built-in configuration: D = 0.5 m, lambda = 532 nm, D/r0 = 8, 4 px per r0,
-// truth at 4x oversampling, symmetric four planes from the design calculator,
-// one seeded screen.
+// truth at 4x oversampling, symmetric four planes from the design calculator
+// (far planes first), the GS loop with the pupil amplitude reset and the
+// relaxed replacement (model/gs.hpp), one seeded screen.
 //
 // Each flag is range-checked when it is parsed (typed_flags.hpp); what the
 // flags build together (r0, the plane distances, the pitch, the grid) is
@@ -58,6 +59,8 @@ struct SensorOptions {
   double read_noise = 0.0;
   double tol = 1e-9;
   int max_iter = 20;
+  std::string pupil_amplitude = "on";         // GsConfig::pupil_amplitude: on or off
+  double relax = GsConfig::kDefaultRelax;     // GsConfig::amplitude_relax, in (0, 2)
   std::string fft = kDefaultFft;
   double L0 = 0.0;              // 0: Kolmogorov
   double l0 = 0.0;

@@ -136,6 +136,11 @@ GsConfig SensorOptions::gs() const {
   GsConfig g;
   g.tol = tol;
   g.max_iter = max_iter;
+  if (pupil_amplitude != "on" && pupil_amplitude != "off")
+    throw std::invalid_argument(flag_label("--pupil-amplitude") + " = " + pupil_amplitude + ": allowed on, off");
+  g.pupil_amplitude = pupil_amplitude == "on";
+  if (!(relax < 2.0)) throw std::invalid_argument(flag_value("--relax", relax) + ": allowed a number in (0, 2)");
+  g.amplitude_relax = relax;
   g.fft = parse_fft_backend(fft);
   g.validate();
   return g;

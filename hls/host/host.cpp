@@ -110,6 +110,13 @@ TableSpec table_spec(const SensorSetup& setup, const GsConfig& config, const Fix
   return t;
 }
 
+TableWords host_tables(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths) {
+  TableWords t = generate_tables(table_spec(setup, config, widths));
+  t.config.pupil_amplitude = config.pupil_amplitude;
+  t.config.relax = KernelConfig::relax_word(config.amplitude_relax);
+  return t;
+}
+
 FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
                                const std::vector<Image>& intensities, const FixedWidths& widths) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -134,6 +141,7 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
       << " with " << widths_text(widths) << "; built: the default widths at n =";
     for (const auto& i : all_instances())
       if (i.variant_units) s << " " << i.n;
+    s << " (the plain loop, pupil_amplitude off and amplitude_relax 1, runs at every width)";
     throw std::invalid_argument(s.str());
   }
   if (!inst) {
@@ -164,9 +172,7 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
   const double gain = widths.gain > 0.0 ? widths.gain : auto_gain(setup, intensities);
   FixedOutcome out;
   const std::vector<std::uint16_t> words = to_detector_words(setup, intensities, gain, &out.detector_saturations);
-  TableWords tables = generate_tables(table_spec(setup, config, widths));
-  tables.config.pupil_amplitude = config.pupil_amplitude;
-  tables.config.relax = relax;
+  const TableWords tables = host_tables(setup, config, widths);
   KernelRun run;
   run.tables = &tables;
   run.words = &words;

@@ -112,6 +112,12 @@ double auto_gain(const SensorSetup& setup, const std::vector<Image>& intensities
 std::vector<std::uint16_t> to_detector_words(const SensorSetup& setup, const std::vector<Image>& intensities,
                                              double gain, long* clamped);
 TableSpec table_spec(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths);
+// The generator's tables with the GS variant words of `config` in their
+// KernelConfig (pupil_amplitude, the Q1.16 relax word): what a kernel runs
+// `config` from. tables.config.variant_in_use() then says whether it needs
+// the variant units (the default GsConfig does: docs/results.md, "What
+// became default, and what did not").
+TableWords host_tables(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths);
 
 // Find the instance for n and widths, with or without the GS variant units, or nullptr.
 const KernelInstance* find_instance(int n, const FixedWidths& w, bool variant_units = false);

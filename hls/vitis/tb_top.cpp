@@ -11,6 +11,7 @@
 //
 // Vector file (text, one record per line, numbers in decimal):
 //   config planes max_iter crop_lo crop_hi n_pupil tol_sq_n inv_npupil
+//   variants pupil_amplitude relax   the GS variants: 0 or 1, the Q1.16 word
 //   twiddle k re im            N/2 lines, raw words of fixed<18, 2>
 //   transfer s i re im         (planes + 1) N lines, bit-reversed bins
 //   pupil a bit                N^2 lines
@@ -69,6 +70,12 @@ int main(int argc, char** argv) {
         break;
       cfg.tol_sq_n = tol;
       cfg.inv_npupil = inv;
+    } else if (!std::strcmp(key, "variants")) {
+      int pupamp = 0;
+      unsigned relax = 0;
+      if (std::fscanf(f, "%d %u", &pupamp, &relax) != 2) break;
+      cfg.pupil_amplitude = pupamp != 0;
+      cfg.relax = relax;
     } else if (!std::strcmp(key, "twiddle") && std::fscanf(f, "%lld %lld %lld", &a, &b, &c) == 3) {
       g_twiddle[a] = coef(b, c);
     } else if (!std::strcmp(key, "transfer") && std::fscanf(f, "%lld %lld %lld %lld", &a, &b, &c, &d) == 4) {

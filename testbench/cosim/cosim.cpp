@@ -16,6 +16,8 @@ namespace cosim {
 
 std::vector<int> rtl_sizes() { return {32, 128}; }
 
+bool rtl_variant_units(int n, bool needed) { return n == 128 || needed; }
+
 bool rtl_built_for(int n) {
   const auto s = rtl_sizes();
   return std::find(s.begin(), s.end(), n) != s.end();
@@ -25,15 +27,14 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
                                       const RtlOptions& opt) {
   if (t.coef_bits != 18 || t.cordic_angles.size() != 16)
     throw std::invalid_argument("cosim: the RTL is built at the default widths (coefficients 18 bits, CORDIC 16)");
-  if (opt.variant_units) {
-    if (t.n == 32) return run_rtl_n32v(t, frames, opt);
-    throw std::invalid_argument("cosim: no RTL model with the GS variant units for n = " + std::to_string(t.n) +
-                                "; built: 32");
-  }
-  switch (t.n) {
-    case 32: return run_rtl_n32(t, frames, opt);
-    case 128: return run_rtl_n128(t, frames, opt);
-    default: break;
+  // N = 32: a plain top and one with the variant units; N = 128: the
+  // default method's top, with them (testbench/CMakeLists.txt).
+  if (t.n == 32) return opt.variant_units ? run_rtl_n32v(t, frames, opt) : run_rtl_n32(t, frames, opt);
+  if (t.n == 128) {
+    if (!opt.variant_units)
+      throw std::invalid_argument("cosim: the RTL model of n = 128 has the GS variant units; run it with "
+                                  "variant_units set (rtl_variant_units(128, ...)), a plain config included");
+    return run_rtl_n128(t, frames, opt);
   }
   std::ostringstream s;
   s << "cosim: no RTL model for n = " << t.n << "; built:";

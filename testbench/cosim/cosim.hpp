@@ -4,13 +4,17 @@
 // "nlcwfs cosim"; testbench/top/ asserts them).
 //
 //   rtl_sizes()         the grid sizes N for which an RTL model is built
+//   rtl_variant_units(n, needed)  whether the top that runs a frame of n has
+//                       the GS variant units: at N = 128 always (the default
+//                       method's top), at N = 32 when the config needs them
 //   run_rtl(t, w, opt)  one frame through the RTL: the tables written through
 //                       the register block, the configuration, start, the
 //                       words streamed in (random TVALID gaps if asked), the
 //                       phase words taken (random TREADY gaps if asked)
 //   run_c_model(t, w)   the same frame through hls::reconstruct at the
 //                       default widths (the host's kernel instances); with
-//                       variant_units, hls::VariantParams (the Vtop32v top)
+//                       variant_units, hls::VariantParams (the Vtop32v and
+//                       Vtop128 tops)
 //   compare(c, r)       bit-exactness: the first differing word, if any
 // Bad input (a short or long frame, start while busy, a bad configuration)
 // is driven through RtlFrame's fields; every run has a cycle budget and
@@ -38,7 +42,7 @@ struct RtlOptions {
   double stall_out = 0.0;  // probability that TREADY is low in a cycle
   std::uint64_t seed = 1;  // of the stall patterns
   std::string trace_fst;   // a waveform of the run, if set
-  bool variant_units = false;  // the top with the GS variant units (built at n = 32)
+  bool variant_units = false;  // the top with the GS variant units (n = 32: Vtop32v; n = 128: required)
   // Called every 65536 cycles with (cycles so far, cycle budget).
   std::function<void(std::uint64_t, std::uint64_t)> progress;
 };
@@ -78,6 +82,7 @@ struct Comparison {
 
 std::vector<int> rtl_sizes();
 bool rtl_built_for(int n);
+bool rtl_variant_units(int n, bool needed);
 
 // Throws std::invalid_argument when no RTL model is built for t.n.
 RtlResult run_rtl(const hls::TableWords& t, const RtlFrame& frame, const RtlOptions& opt = {});

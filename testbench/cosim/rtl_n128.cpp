@@ -1,5 +1,6 @@
 // The RTL model of N = 128 (Vtop128, rtl/nlcwfs_top.sv Verilated with Log2N =
-// 7 and the generator's tables of that size); see rtl_driver.hpp.
+// 7, VariantUnits = 1 (the default method) and the generator's tables of
+// that size); see rtl_driver.hpp.
 #include "Vtop128.h"
 #include "rtl_driver.hpp"
 #include "rtl_models.hpp"

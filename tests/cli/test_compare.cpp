@@ -96,6 +96,14 @@ TEST_F(Compare, BadWidthsAndEngineExit2) {
       {{"reconstruct", "--engine", "fixed", "--coef-bits", "25"}, {"coef 25", "allowed"}},
       {{"reconstruct", "--data-bits", "16"}, {"--data-bits", "--engine fixed"}},
       {{"run", "--engine", "fixed", "--cordic-iters", "99"}, {"CORDIC 99", "allowed"}},
+      // The default GS method needs the variant units, built at the default widths only.
+      {{"reconstruct", "--engine", "fixed", "--n", "64", "--data-bits", "12", "--coef-bits", "12"},
+       {"GS variants", "data 12, coef 12", "--pupil-amplitude off --relax 1"}},
+      {{"compare", "--sweep-bits", "--relax", "1.3"}, {"--relax", "--sweep-bits", "plain loop"}},
+      {{"compare", "--sweep-bits", "--pupil-amplitude", "on"}, {"--pupil-amplitude", "--sweep-bits"}},
+      {{"reconstruct", "--pupil-amplitude", "maybe"}, {"--pupil-amplitude = maybe", "allowed on, off"}},
+      {{"reconstruct", "--relax", "2"}, {"--relax = 2", "(0, 2)"}},
+      {{"reconstruct", "--relax", "0"}, {"--relax", "> 0"}},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = c.args;

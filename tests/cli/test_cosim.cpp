@@ -1,7 +1,9 @@
 // Tests of `nlcwfs cosim`: the real binary on the D/r0 = 4 design (N = 32, a
 // fraction of a second per frame). With Verilator in the build: the --json
 // keys and values (bit-exact, the cycle numbers of hls/cycles.hpp at N = 32,
-// P = 4, the loops, the two residuals equal), the same bits under stalls, an
+// P = 4 with the GS variant units of the default method, and without them
+// for the plain-loop opt-out, the loops, the two residuals equal), the same
+// bits under stalls, an
 // FST waveform written whole and no temporary left, and exit 2 naming the
 // value for an N without an RTL model or a bad stall probability. Without
 // Verilator: exit 2 saying so.
@@ -42,16 +44,32 @@ TEST_F(Cosim, JsonKeysAndTheCycleModel) {
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
   EXPECT_EQ(j["n"], 32);
-  EXPECT_EQ(j["cycles_per_iteration"], 11550);  // 10 passes of 1155 (hls/cycles.hpp)
+  // The default method runs on the top with the GS variant units: every pass
+  // 8 clocks longer, the load 19 (hls/cycles.hpp; docs/architecture.md).
+  EXPECT_EQ(j["pupil_amplitude"], true);
+  EXPECT_EQ(j["variant_units"], true);
+  EXPECT_EQ(j["cycles_per_iteration"], 11630);  // 10 passes of 1155 + 8
   EXPECT_EQ(j["bound_cycles_per_iteration"], 10240.0);
   EXPECT_EQ(j["rms_wfe_nm"], j["fixed_rms_wfe_nm"]);
   ASSERT_EQ(j["per_screen"].size(), 2u);
   for (const json& s : j["per_screen"]) {
     EXPECT_EQ(s["cycles_per_frame"], s["cycles_model_frame"]);
-    EXPECT_EQ(s["cycles_load"], 4178);
+    EXPECT_EQ(s["cycles_load"], 4178 + 19);
     EXPECT_EQ(s["cycles_unload"], 1025);
     EXPECT_LE(s["iterations"].get<int>(), 6);
   }
+}
+
+// The opt-out runs the plain loop on the plain N = 32 top: the cycle numbers
+// of the plain kernel, bit-exact against its C model.
+TEST_F(Cosim, PlainLoopOptOutRunsThePlainTop) {
+  const Result r = nlcwfs({"cosim", "--json", "--pupil-amplitude", "off", "--relax", "1"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
+  EXPECT_EQ(j["variant_units"], false);
+  EXPECT_EQ(j["cycles_per_iteration"], 11550);  // 10 passes of 1155 (hls/cycles.hpp)
+  EXPECT_EQ(j["per_screen"][0]["cycles_load"], 4178);
 }
 
 TEST_F(Cosim, StallsKeepTheBits) {

@@ -140,7 +140,8 @@ TEST(HlsConfig, HostRejectsGsVariants) {
   GsConfig step;
   step.change_of_gs_step = true;
   expect_error([&] { reconstruct_fixed(c.setup, step, c.truth.intensities); }, "variant 'change_of_gs_step'");
-  EXPECT_EQ(GsConfig{}.variant_in_use(), "");
+  EXPECT_EQ(GsConfig::plain_loop().variant_in_use(), "");
+  EXPECT_EQ(GsConfig{}.variant_in_use(), "pupil_amplitude");  // the default method (model/gs.hpp)
 }
 
 TEST(HlsConfig, SupportedSetsAreConsistent) {

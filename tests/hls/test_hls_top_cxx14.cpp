@@ -1,7 +1,9 @@
 // The synthesis top, hls/top.cpp, as compiled for a tool (C++14, pedantic:
 // the object library nlcwfs_hls_top) against the C++17 build of the same
 // kernel (hls::run_kernel of the host's instances), on a simulated screen of
-// the default sensor (D/r0 = 8, N = 128): every phase word, every metric word
+// the default sensor (D/r0 = 8, N = 128) with the default GS method (the top
+// has the variant units; GsConfig()'s pupil amplitude reset and relaxed
+// replacement are in the kernel config): every phase word, every metric word
 // and the status word equal. The same frame is written as the vector file of
 // the Vitis C simulation bench (hls/vitis/tb_top.cpp), which CTest then runs
 // as vitis_tb_top against the same top.
@@ -28,7 +30,7 @@ struct Frame {
 Frame default_frame() {
   const test::Case c = test::make_case(8.0, 4, 21);
   Frame f;
-  f.tables = generate_tables(table_spec(c.setup, GsConfig(), FixedWidths()));
+  f.tables = host_tables(c.setup, GsConfig(), FixedWidths());
   f.words = to_detector_words(c.setup, c.truth.intensities, auto_gain(c.setup, c.truth.intensities), nullptr);
   KernelRun run;
   run.tables = &f.tables;
@@ -40,6 +42,8 @@ Frame default_frame() {
 TEST(HlsTopCxx14, EqualsTheKernelBitForBit) {
   const Frame f = default_frame();
   ASSERT_EQ(f.tables.n, kTopN);
+  ASSERT_TRUE(TopParams::kVariantUnits);
+  ASSERT_TRUE(f.tables.config.variant_in_use()) << "the default method uses the variant units";
   auto tab = std::make_unique<Tables<TopParams>>();
   load_tables(f.tables, *tab);
   auto in = std::make_unique<TopIntensityStream>("intensity");
@@ -74,6 +78,7 @@ TEST(HlsTopCxx14, WritesVitisVectors) {
   const KernelConfig& c = f.tables.config;
   std::fprintf(o, "config %d %d %d %d %d %llu %llu\n", c.planes, c.max_iter, c.crop_lo, c.crop_hi, c.n_pupil,
                static_cast<unsigned long long>(c.tol_sq_n), static_cast<unsigned long long>(c.inv_npupil));
+  std::fprintf(o, "variants %d %u\n", c.pupil_amplitude ? 1 : 0, static_cast<unsigned>(c.relax));
   for (std::size_t k = 0; k < f.tables.twiddle_re.size(); ++k)
     std::fprintf(o, "twiddle %zu %lld %lld\n", k, static_cast<long long>(f.tables.twiddle_re[k]),
                  static_cast<long long>(f.tables.twiddle_im[k]));

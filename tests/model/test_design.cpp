@@ -23,10 +23,11 @@ TEST(Design, DefaultTelescope) {
   EXPECT_EQ(d.n, 128);
   const auto p = d.planes();
   ASSERT_EQ(p.size(), 4u);
-  EXPECT_EQ(p[0], -d.z_near);
-  EXPECT_EQ(p[1], d.z_near);
-  EXPECT_EQ(p[2], -d.z_far);
-  EXPECT_EQ(p[3], d.z_far);
+  // Loop order, far planes first (docs/results.md, "What became default").
+  EXPECT_EQ(p[0], d.z_far);
+  EXPECT_EQ(p[1], -d.z_far);
+  EXPECT_EQ(p[2], d.z_near);
+  EXPECT_EQ(p[3], -d.z_near);
   EXPECT_TRUE(d.warnings.empty());
 }
 

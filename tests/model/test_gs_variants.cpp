@@ -44,7 +44,7 @@ GsResult run(const GsConfig& cfg) {
 }
 
 TEST(GsVariants, ExplicitDefaultsAreThePlainLoopBitForBit) {
-  GsConfig plain;
+  GsConfig plain = GsConfig::plain_loop();
   plain.max_iter = 5;
   GsConfig explicit_defaults = plain;
   explicit_defaults.order = {0, 1, 2, 3};
@@ -93,7 +93,7 @@ const Variant kVariants[] = {
 };
 
 TEST(GsVariants, EachIsDeterministicChangesTheLoopAndReachesTheTruthAtK1) {
-  GsConfig plain;
+  GsConfig plain = GsConfig::plain_loop();
   plain.max_iter = 40;
   const GsResult base = run(plain);
   for (const Variant& v : kVariants) {
