@@ -301,8 +301,9 @@ TEST_F(Cli, DesignJsonGivesTheDefaultDesign) {
   EXPECT_EQ(j.at("n").get<int>(), 128);
   const std::vector<double> planes = j.at("planes_m");
   ASSERT_EQ(planes.size(), 4u);
-  EXPECT_DOUBLE_EQ(planes[0], -j["z_near_m"].get<double>());
-  EXPECT_DOUBLE_EQ(planes[3], j["z_far_m"].get<double>());
+  // Loop order, far planes first: +Z_far, -Z_far, +Z_near, -Z_near.
+  EXPECT_DOUBLE_EQ(planes[0], j["z_far_m"].get<double>());
+  EXPECT_DOUBLE_EQ(planes[3], -j["z_near_m"].get<double>());
   // Same Fresnel number at D = 1 m: distances scale with D^2.
   bool found = false;
   for (const auto& row : j.at("conversion"))
@@ -373,8 +374,8 @@ TEST_F(Cli, SimulateThenReconstructWritesTheReadmeFiles) {
   const double photons = planes[0].sum() + planes[1].sum() + planes[2].sum() + planes[3].sum();
   EXPECT_LE(photons, 1e7 * (1 + 1e-9));
   EXPECT_GE(photons, 0.95e7);
-  EXPECT_NEAR(io::read_key_double(path("sim/intensities_s000.fits"), "Z1"), -kZNear, 1e-6);
-  EXPECT_NEAR(io::read_key_double(path("sim/intensities_s000.fits"), "Z4"), kZFar, 1e-6);
+  EXPECT_NEAR(io::read_key_double(path("sim/intensities_s000.fits"), "Z1"), kZFar, 1e-6);  // far planes first
+  EXPECT_NEAR(io::read_key_double(path("sim/intensities_s000.fits"), "Z4"), -kZNear, 1e-6);
   EXPECT_EQ(io::read_key_long(path("sim/intensities_s001.fits"), "SEED"), 4);
   EXPECT_EQ(io::read_cube(path("sim/true_phase.fits"), io::Shape::square, 2).size(), 2u);
 

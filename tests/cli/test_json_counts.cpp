@@ -37,13 +37,24 @@ TEST_F(JsonCounts, NotConvergedAndUnwrapFailuresAreCounted) {
   EXPECT_GT(failed, 0) << "the strong-turbulence run should hold a failed unwrap";
   std::printf("not_converged %d, unwrap_failures %d of 4\n", m["not_converged"].get<int>(),
               m["unwrap_failures"].get<int>());
-  // The counts are of failing screens, not of screens: at D/r0 = 4 screen 0
-  // (seed 1) converges in 11 loops and screen 1 (seed 2) stagnates above
-  // 6 nm; both unwrap.
-  const json g = json::parse(ok({"reconstruct", "--oversample", "1", "--screens", "2", "--dr0", "4", "--out", "good",
-                                 "--json"}).out);
+  // The counts are of failing screens, not of screens: at D/r0 = 4 with the
+  // plain loop in the paper's plane order (the opt-out of the default
+  // method), screen 0 (seed 1) converges in 11 loops and screen 1 (seed 2)
+  // stagnates above 6 nm; both unwrap.
+  const json g = json::parse(ok({"reconstruct", "--oversample", "1", "--screens", "2", "--dr0", "4",
+                                 "--pupil-amplitude", "off", "--relax", "1",
+                                 "--planes=-58740.60150375939,58740.60150375939,-49812.03007518796,49812.03007518796",
+                                 "--out", "good", "--json"})
+                                 .out);
   EXPECT_EQ(g["not_converged"].get<int>(), 1) << g.dump();
   EXPECT_EQ(g["unwrap_failures"].get<int>(), 0) << g.dump();
+  EXPECT_EQ(g["per_screen"][0]["iterations"], 11) << g.dump();
+  // The default method converges on both (issue 9; docs/results.md).
+  const json d = json::parse(ok({"reconstruct", "--oversample", "1", "--screens", "2", "--dr0", "4", "--out",
+                                 "default", "--json"})
+                                 .out);
+  EXPECT_EQ(d["not_converged"].get<int>(), 0) << d.dump();
+  EXPECT_EQ(d["unwrap_failures"].get<int>(), 0) << d.dump();
 }
 
 TEST_F(JsonCounts, FftDefaultsToFftwWhenBuilt) {
