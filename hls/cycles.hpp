@@ -1,9 +1,10 @@
 // Cycle model of the kernel: exact clock counts as functions of Params, the
 // numbers the C model counts while it steps its loops (tests/hls/
-// test_hls_cycles.cpp asserts equality) and the RTL must reproduce
-// (testbench/ asserts them against the Verilated top).
+// test_hls_cycles.cpp and test_hls_lanes_*.cpp assert equality) and the RTL
+// must reproduce (testbench/ asserts them against the Verilated top).
+// L = Params::kLanes lanes run in lock step (docs/architecture.md, "Lanes"):
 //
-//   pass      = N^2                 samples, one per clock
+//   pass      = N^2 / L             samples, L per clock (one per lane)
 //             + 2 (N - 1)           flush of the SDF delay lines (FFT + IFFT)
 //             + 2 log2 N + 3        one register per process: reader -> DIF
 //                                   stages, MUL, DIT stages, TAIL -> writer
@@ -15,18 +16,23 @@
 //                                   variant units: + kRelaxLatency)
 //   iteration = 2 (P + 1) pass      (P propagations to the planes, one back;
 //                                    a row pass and a column pass each)
-//   load      = P N^2               detector words, one per clock
+//   load      = P N^2 / L           detector words, L per clock
 //             + kSqrtLatency        the last amplitude's square root
 //             + kMeanLatency        the serial 1/n_pupil multiply for a0
 //             + kA0Latency          the serial square root of the mean
 //             + kA0GainLatency      a0 / K_n (variant units only, else 0)
-//   unload    = N^2 + kUnloadLatency   phase words out, after one read clock
+//   unload    = N^2 / L + kUnloadLatency   phase words out, L per clock, after one read clock
 //   frame     = load + iterations * iteration + unload
-// Lower bound with L lanes of one sample per clock (docs/architecture.md):
+//   latency   = frame - P N^2 / L   from the clock of the last input word to
+//                                   that of the last phase word
+//   throughput = f / frame          frames per second at clock f: one frame
+//                                   at a time (a start during a frame is ignored)
+// Lower bound with L lanes of one sample per clock:
 //   bound     = 2 (P + 1) N^2 / L per iteration; efficiency = bound / iteration.
 // Passes do not overlap: a corner turn needs the previous pass's last sample
 // written before the next pass can read its first column; the flush and fill
-// are the price (2.1% at N = 128).
+// d = pass - N^2 / L are the price, a share d L / N^2 of the bound (2.1% at
+// N = 128, L = 1; 33% at L = 16).
 #pragma once
 
 #include <cstdint>
@@ -41,26 +47,33 @@ struct CycleModel {
   int mul_latency = 0, twiddle_stages = 0, tail_latency = 0;
   int sqrt_latency = 0, mean_latency = 0, a0_latency = 0, unload_latency = 0;
   int a0_gain_latency = 0;
+  int lanes = 1;
 
   template <class P>
   static constexpr CycleModel of(int planes) {
     return CycleModel{P::N,           P::kLog2N,          planes,          P::kMulLatency,
                       P::kTwiddleStages, P::kTailLatency, P::kSqrtLatency, P::kMeanLatency,
-                      P::kA0Latency,  P::kUnloadLatency,  P::kA0GainLatency};
+                      P::kA0Latency,  P::kUnloadLatency,  P::kA0GainLatency, P::kLanes};
   }
+  constexpr std::int64_t samples() const { return std::int64_t(n) * n / lanes; }  // clocks of one plane's words
   constexpr std::int64_t pass() const {
-    return std::int64_t(n) * n + 2 * (n - 1) + 2 * log2n + 3 + mul_latency + 2 * twiddle_stages * mul_latency +
+    return samples() + 2 * (n - 1) + 2 * log2n + 3 + mul_latency + 2 * twiddle_stages * mul_latency +
            tail_latency;
   }
   constexpr std::int64_t iteration() const { return 2 * (planes + 1) * pass(); }
   constexpr std::int64_t load() const {
-    return std::int64_t(planes) * n * n + sqrt_latency + mean_latency + a0_latency + a0_gain_latency;
+    return planes * samples() + sqrt_latency + mean_latency + a0_latency + a0_gain_latency;
   }
-  constexpr std::int64_t unload() const { return std::int64_t(n) * n + unload_latency; }
+  constexpr std::int64_t unload() const { return samples() + unload_latency; }
   constexpr std::int64_t frame(int iterations) const { return load() + iterations * iteration() + unload(); }
-  constexpr double bound(int lanes = 1) const { return 2.0 * (planes + 1) * double(n) * n / lanes; }
-  constexpr double efficiency() const { return bound(1) / double(iteration()); }
-  constexpr double ratio_to_bound() const { return double(iteration()) / bound(1); }
+  constexpr std::int64_t latency(int iterations) const { return frame(iterations) - planes * samples(); }
+  constexpr double bound() const { return 2.0 * (planes + 1) * double(n) * n / lanes; }
+  constexpr double efficiency() const { return bound() / double(iteration()); }
+  constexpr double ratio_to_bound() const { return double(iteration()) / bound(); }
+  // At clock f (Hz): the frame latency in microseconds and frames per second.
+  static constexpr double kClockHz = 250e6;  // the clock docs/results.md assumes
+  constexpr double latency_us(int iterations, double f = kClockHz) const { return 1e6 * double(latency(iterations)) / f; }
+  constexpr double frames_per_second(int iterations, double f = kClockHz) const { return f / double(frame(iterations)); }
 };
 
 // What the C model counted while it ran (reported through a probe,

@@ -1,10 +1,12 @@
 // Every parameter of the fixed-point GS kernel, in one place.
 //
-//   Params<N, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits>
+//   Params<N, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, Lanes>
 //       compile time: sizes of every array, word widths, the FFT scaling
 //       schedule, CORDIC depth, the pipeline depth of every unit, whether
-//       the GS variant units are built. Bad values fail a static_assert that
-//       names the parameter and the allowed range. Named instances
+//       the GS variant units are built, the number of parallel lanes L
+//       (timing only, never values: hls/pass.hpp, hls/banks.hpp;
+//       P::WithLanes<L> is any instance with L lanes). Bad values fail a
+//       static_assert that names the parameter and the allowed range. Named instances
 //       (DefaultParams<N>, WordSweepParams<N, B>, CordicSweepParams<N, I>,
 //       VariantParams<N>, TopParams) are at the end of the struct.
 //   KernelConfig
@@ -89,12 +91,14 @@ constexpr int kInvGain2Frac = 18;
 constexpr std::uint32_t kAllStages = 0xffffffffu;
 
 template <int N_, int DataBits = 18, int CoefBits = 18, int CordicIters = 16, std::uint32_t FwdGrow = kAllStages,
-          std::uint32_t InvGrow = 0, bool VariantUnits = false>
+          std::uint32_t InvGrow = 0, bool VariantUnits = false, int Lanes = 1>
 struct Params {
   static_assert(is_pow2(N_) && N_ >= 32 && N_ <= 512, "Params: N must be a power of two from 32 to 512");
   static_assert(DataBits >= 8 && DataBits <= 28, "Params: DataBits must be 8..28 (products stay in 64 bits)");
   static_assert(CoefBits >= 8 && CoefBits <= 27, "Params: CoefBits must be 8..27");
   static_assert(CordicIters >= 4 && CordicIters <= 30, "Params: CordicIters must be 4..30");
+  static_assert((Lanes == 1 || Lanes == 2 || Lanes == 4 || Lanes == 8 || Lanes == 16) && Lanes <= N_,
+                "Params: Lanes must be 1, 2, 4, 8 or 16, and at most N");
 
   static constexpr int N = N_;
   static constexpr int kLog2N = log2_exact(N_);
@@ -116,6 +120,11 @@ struct Params {
   // kernel is the plain loop, clock for clock.
   static constexpr bool kVariantUnits = VariantUnits;
   static constexpr int kRelaxGuard = 4;  // bits below the amplitude LSB of |U| / K_n and of A - |U| / K_n
+  // L lanes in lock step, each a row/column engine of one sample per clock
+  // (docs/architecture.md, "Lanes"); the load and unload move L words a clock.
+  static constexpr int kLanes = Lanes;
+  template <int L>
+  using WithLanes = Params<N_, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, L>;
 
   static constexpr std::uint32_t kFwdGrow =
       FwdGrow == kAllStages ? ((1u << kLog2N) - 1u) : (FwdGrow & ((1u << kLog2N) - 1u));

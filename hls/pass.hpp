@@ -9,7 +9,13 @@
 // Process chain, one sample per clock, one pipeline register (Link) between
 // processes:
 //   reader -> DIF_0 .. DIF_{nu-1} -> MUL -> DIT_0 .. DIT_{nu-1} -> TAIL -> writer
-// The reader emits N^2 samples then 2 (N - 1) zero flush tokens, the total
+// L = Params::kLanes such chains run in lock step (docs/architecture.md,
+// "Lanes"): lane l takes lines l, l + L, l + 2L, ... (hls/banks.hpp
+// LanePixel, the order of rtl/nlcwfs_pass_seq.sv), and every memory word is
+// addressed through the bank map (hls/banks.hpp), in which the L lanes of a
+// clock hit L distinct banks. A line is transformed by one lane alone and the
+// per-lane sums are integer sums, so L changes the clocks, never the values.
+// Each lane's reader emits N^2/L samples then 2 (N - 1) zero flush tokens, the total
 // SDF delay: each SDF stage drops its first L outputs, so the writer gets
 // exactly the N^2 results. MUL, the twiddle stages and TAIL have extra
 // pipeline depths (kMulLatency, SdfStage::kExtraLatency, kTailLatency in
@@ -31,6 +37,7 @@
 #include "fixedpoint/complex.hpp"
 #include "fixedpoint/pragma.hpp"
 #include "fixedpoint/saturation.hpp"
+#include "hls/banks.hpp"
 #include "hls/cycles.hpp"
 #include "hls/latency_line.hpp"
 #include "hls/params.hpp"
@@ -91,16 +98,27 @@ class PassEngine {
   using DataC = fx::complex<Data>;
   static constexpr int kNu = P::kLog2N;
   static constexpr int kN = P::N;
+  static constexpr int kL = P::kLanes;
+  static constexpr long kSamples = long(P::kPixels) / kL;  // tokens per lane that carry a pixel
+  using Banks = BanksOf<P>;
 
   // Runs one pass; returns its clock count. `metric` (support mode) receives
   // the sum over the pupil of the squared angle change, in angle LSB^2.
   long run(const PassSpec& spec, const PassInputs<P>& in, Memories<P>& mem, SaturationCounter& sat_out,
            std::uint64_t& metric) {
     reset();
-    SaturationCounter sat;  // merged into sat_out at the end (kept in a register)
-    const long tokens = long(P::kPixels) + 2 * (kN - 1);
+    // One counter and one metric accumulator per lane (registers), summed at
+    // the end of the pass: 64-bit integer sums that cannot wrap (at most 2^32
+    // events; the metric is < N^2 2^30 <= 2^48), so the sum, and every bit of
+    // the result, is the same for every L.
+    SaturationCounter sat[kL];
+    std::uint64_t acc[kL];
+    NLCWFS_HLS_PRAGMA(HLS ARRAY_PARTITION variable = sat complete)
+    NLCWFS_HLS_PRAGMA(HLS ARRAY_PARTITION variable = acc complete)
+    for (int l = 0; l < kL; ++l) acc[l] = 0;
+    const long tokens = kSamples + 2 * (kN - 1);
+    // The lanes run in lock step: one set of token counters drives them all.
     long read = 0, written = 0, clocks = 0, mul_count = 0, tail_count = 0;
-    std::uint64_t acc = 0;
     TailContext<P> tc;
     tc.mode = spec.mode;
     tc.crop_lo = in.crop_lo;
@@ -115,7 +133,7 @@ class PassEngine {
     const long budget = CycleModel::of<P>(1).pass() + 16;
 #endif
   NLCWFS_HLS_LOOP(pass_loop)
-    while (written < P::kPixels) {
+    while (written < kSamples) {
       NLCWFS_HLS_PRAGMA(HLS PIPELINE II = 1)
       NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 16723 max = 16723)
       // The writer writes the address the reader read about a pass latency
@@ -128,81 +146,115 @@ class PassEngine {
 #ifndef __SYNTHESIS__
       if (clocks > budget)
         throw std::logic_error("hls pass: not finished after " + std::to_string(clocks) + " clocks (" +
-                               std::to_string(written) + " of " + std::to_string(P::kPixels) +
-                               " written): the process chain is stuck");
+                               std::to_string(written) + " of " + std::to_string(kSamples) +
+                               " written per lane): the process chain is stuck");
 #endif
       ++clocks;
       // writer
-      if (tail_out_.valid()) {
-        mem.frame[address(written, spec.columns)] = tail_out_.take();
+      if (lanes_agree(tail_out_)) {
+        for (int l = 0; l < kL; ++l) mem.frame[index(written, l, spec.columns)] = tail_out_[l].take();
         ++written;
       }
       // tail
       {
-        DataC y;
-        bool v = false;
-        if (dit_.out().valid()) {
-          const int a = address(tail_count++, spec.columns);
-          y = tail_unit<P>(dit_.out().take(), a >> kNu, a & (kN - 1), tc, sat, acc);
-          v = true;
+        const bool v = lanes_agree_out(dit_);
+        for (int l = 0; l < kL; ++l) {
+          DataC y;
+          if (v) {
+            const LanePixel<P> px = LanePixel<P>::of(tail_count, l, spec.columns);
+            y = tail_unit<P>(dit_[l].out().take(), px.row, px.col, tc, sat[l], acc[l]);
+          }
+          DataC o;
+          if (tail_line_[l].shift(v, y, o)) tail_out_[l].put(o);
         }
-        DataC o;
-        if (tail_line_.shift(v, y, o)) tail_out_.put(o);
+        if (v) ++tail_count;
       }
-      dit_.step(in.twiddle, sat);
+      for (int l = 0; l < kL; ++l) dit_[l].step(in.twiddle, sat[l]);
       // transfer multiply (bins arrive bit-reversed, the table is stored so)
       {
-        SpectrumC y;
-        bool v = false;
-        if (dif_.out().valid()) {
-          y = fx::quantise_complex<typename P::Spectrum>(
-              fx::cmul4(dif_.out().take(), in.transfer[mul_count & (kN - 1)]), &sat);
-          ++mul_count;
-          v = true;
+        const bool v = lanes_agree_out(dif_);
+        for (int l = 0; l < kL; ++l) {
+          SpectrumC y;
+          if (v)
+            y = fx::quantise_complex<typename P::Spectrum>(
+                fx::cmul4(dif_[l].out().take(), in.transfer[mul_count & (kN - 1)]), &sat[l]);
+          SpectrumC o;
+          if (mul_line_[l].shift(v, y, o)) dit_[l].in.put(o);
         }
-        SpectrumC o;
-        if (mul_line_.shift(v, y, o)) dit_.in.put(o);
+        if (v) ++mul_count;
       }
-      dif_.step(in.twiddle, sat);
-      // reader
+      for (int l = 0; l < kL; ++l) dif_[l].step(in.twiddle, sat[l]);
+      // reader: lane l reads its line's pixel from its own bank
       if (read < tokens) {
-        DataC x;
-        if (read < P::kPixels) {
-          const int a = address(read, spec.columns);
-          if (spec.from_init)
-            x = in.pupil[a] ? DataC(in.a0, Data(0)) : DataC();
-          else
-            x = mem.frame[a];
+        for (int l = 0; l < kL; ++l) {
+          DataC x;
+          if (read < kSamples) {
+            const LanePixel<P> px = LanePixel<P>::of(read, l, spec.columns);
+            if (spec.from_init)
+              x = in.pupil[px.row * kN + px.col] ? DataC(in.a0, Data(0)) : DataC();
+            else
+              x = mem.frame[Banks::index(px.row, px.col)];
+          }
+          dif_[l].in.put(x);
         }
-        dif_.in.put(x);
         ++read;
       }
     }
-    metric = acc;
-    sat_out.merge(sat);
+    std::uint64_t total = 0;
+    for (int l = 0; l < kL; ++l) {
+      total += acc[l];
+      sat_out.merge(sat[l]);
+    }
+    metric = total;
     return clocks;
   }
 
  private:
   using SpectrumC = fx::complex<typename P::Spectrum>;
 
-  static int address(long j, bool columns) {
-    const int line = static_cast<int>(j >> kNu), pos = static_cast<int>(j & (kN - 1));
-    return columns ? pos * kN + line : line * kN + pos;
+  static int index(long j, int lane, bool columns) {
+    const LanePixel<P> px = LanePixel<P>::of(j, lane, columns);
+    return Banks::index(px.row, px.col);
+  }
+
+  // Whether the lanes' links hold a word; lock step means they all agree
+  // (host: a disagreement is a schedule error, reported).
+  template <class T>
+  static bool lanes_agree(const Link<T> (&links)[kL]) {
+    NLCWFS_HLS_INLINE
+    const bool v = links[0].valid();
+#ifndef __SYNTHESIS__
+    for (int l = 1; l < kL; ++l)
+      if (links[l].valid() != v) throw std::logic_error("hls pass: lane " + std::to_string(l) + " out of lock step");
+#endif
+    return v;
+  }
+  template <class Chain>
+  static bool lanes_agree_out(Chain (&chains)[kL]) {
+    NLCWFS_HLS_INLINE
+    const bool v = chains[0].out().valid();
+#ifndef __SYNTHESIS__
+    for (int l = 1; l < kL; ++l)
+      if (chains[l].out().valid() != v) throw std::logic_error("hls pass: lane " + std::to_string(l) + " out of lock step");
+#endif
+    return v;
   }
 
   void reset() {
-    dif_.reset();
-    dit_.reset();
-    mul_line_.reset();
-    tail_line_.reset();
+    for (int l = 0; l < kL; ++l) {
+      dif_[l].reset();
+      dit_[l].reset();
+      mul_line_[l].reset();
+      tail_line_[l].reset();
+    }
   }
 
-  DifChain<P> dif_;
-  LatencyLine<SpectrumC, P::kMulLatency> mul_line_;
-  DitChain<P> dit_;
-  LatencyLine<DataC, P::kTailLatency> tail_line_;
-  Link<DataC> tail_out_;
+  // One chain per lane: DIF -> MUL -> DIT -> TAIL.
+  DifChain<P> dif_[kL];
+  LatencyLine<SpectrumC, P::kMulLatency> mul_line_[kL];
+  DitChain<P> dit_[kL];
+  LatencyLine<DataC, P::kTailLatency> tail_line_[kL];
+  Link<DataC> tail_out_[kL];
 };
 
 }  // namespace hls

@@ -6,8 +6,9 @@
 //   check:  a configuration outside KernelConfig's rules stops the frame
 //           before any word is read: status bad_config.
 //   load:   P intensity planes of N^2 16-bit detector words (row-major, in the
-//           plane order of the tables, TLAST on each plane's last word), one
-//           word per clock, into a square-root pipeline of kSqrtLatency:
+//           plane order of the tables, TLAST on each plane's last word), L =
+//           Params::kLanes words per clock, each into a square-root
+//           pipeline of kSqrtLatency:
 //           A = sqrt(word) 2^-9 / K_n (fixedpoint/sqrt.hpp, CORDIC gain
 //           folded in) into the amplitude memory. The words of plane 1 inside
 //           the detector window are summed, and the phase memory is cleared,
@@ -33,7 +34,9 @@
 //           The first row pass of the frame reads a0 on the pupil (flat
 //           phase) instead of the buffer.
 //   unload: the last loop's pupil angles (16-bit turns, 0 outside the pupil),
-//           row-major, one per clock after one read clock, TLAST on the last.
+//           row-major, L per clock after one read clock, TLAST on the last.
+// Memories: L banks each (hls/banks.hpp); the lanes change the clocks, never
+// a value (docs/architecture.md, "Lanes").
 //   status: the 64-bit word of hls/params.hpp Status.
 //
 // Interfaces: the three streams (AXI4-Stream in hardware), the tables (ROM or
@@ -47,6 +50,7 @@
 #include "fixedpoint/saturation.hpp"
 #include "fixedpoint/sqrt.hpp"
 #include "fixedpoint/types.hpp"
+#include "hls/banks.hpp"
 #include "hls/latency_line.hpp"
 #include "hls/params.hpp"
 #include "hls/pass.hpp"
@@ -105,11 +109,16 @@ struct AmpWrite {
 };
 
 // The load: returns false (and sets the status bit) on a framing error.
+// L = Params::kLanes words a clock, each into its own square-root pipeline
+// and its own amplitude bank: L consecutive words of one row are L distinct
+// banks (hls/banks.hpp). N^2 is a multiple of L, so a plane ends on a clock
+// boundary.
 template <class P, class InStream, class Probe>
 bool load_planes(InStream& intensity, const KernelTables<P>& t, Memories<P>& mem, SaturationCounter& sat,
                  std::uint64_t& sum, Status& st, Probe& probe) {
+  constexpr int kL = P::kLanes;
   const KernelConfig& cfg = *t.config;
-  LatencyLine<AmpWrite<P>, P::kSqrtLatency> sqrt_line;
+  LatencyLine<AmpWrite<P>, P::kSqrtLatency> sqrt_line[kL];
   long clocks = 0;
   int plane = 0, a = 0, written = 0;
   const int total = cfg.planes * P::kPixels;
@@ -117,43 +126,46 @@ NLCWFS_HLS_LOOP(load_loop)
   while (written < total) {
     NLCWFS_HLS_PRAGMA(HLS PIPELINE II = 1)
     ++clocks;
-    AmpWrite<P> out;
-    AmpWrite<P> in;
-    bool valid = false;
-    if (plane < cfg.planes) {
-      const AxisWord w = intensity.read();
-      const std::uint16_t word = static_cast<std::uint16_t>(w.data);
-      const bool last_of_plane = a == P::kPixels - 1;
-      if (w.last && !last_of_plane) {
-        st.short_plane = true;
-        return false;
-      }
-      if (!w.last && last_of_plane) {
-        st.long_plane = true;
-      NLCWFS_HLS_LOOP(drain_loop)
-        while (!intensity.read().last) {
-          NLCWFS_HLS_PRAGMA(HLS PIPELINE II = 1)
+    AmpWrite<P> in[kL];
+    const bool valid = plane < cfg.planes;
+    if (valid) {
+      for (int l = 0; l < kL; ++l) {
+        const AxisWord w = intensity.read();
+        const std::uint16_t word = static_cast<std::uint16_t>(w.data);
+        const bool last_of_plane = a == P::kPixels - 1;
+        if (w.last && !last_of_plane) {
+          st.short_plane = true;
+          return false;
         }
-        return false;
-      }
-      in.plane = plane;
-      in.addr = a;
-      in.amp = fx::fixed_sqrt_gain<typename P::Amp, P::kSqrtGuard>(
-          nlcwfs::from_raw<typename P::Intensity>(word), t.inv_gain, &sat);
-      valid = true;
-      if (plane == 0) {
+        if (!w.last && last_of_plane) {
+          st.long_plane = true;
+        NLCWFS_HLS_LOOP(drain_loop)
+          while (!intensity.read().last) {
+            NLCWFS_HLS_PRAGMA(HLS PIPELINE II = 1)
+          }
+          return false;
+        }
         const int y = a >> P::kLog2N, x = a & (P::N - 1);
-        if (y >= cfg.crop_lo && y < cfg.crop_hi && x >= cfg.crop_lo && x < cfg.crop_hi) sum += word;
-        mem.phase[a] = typename P::Angle(0);
-      }
-      if (++a == P::kPixels) {
-        a = 0;
-        ++plane;
+        in[l].plane = plane;
+        in[l].addr = BanksOf<P>::index(y, x);
+        in[l].amp = fx::fixed_sqrt_gain<typename P::Amp, P::kSqrtGuard>(
+            nlcwfs::from_raw<typename P::Intensity>(word), t.inv_gain, &sat);
+        if (plane == 0) {
+          if (y >= cfg.crop_lo && y < cfg.crop_hi && x >= cfg.crop_lo && x < cfg.crop_hi) sum += word;
+          mem.phase[in[l].addr] = typename P::Angle(0);
+        }
+        if (++a == P::kPixels) {
+          a = 0;
+          ++plane;
+        }
       }
     }
-    if (sqrt_line.shift(valid, in, out)) {
-      mem.amp[out.plane][out.addr] = out.amp;
-      ++written;
+    for (int l = 0; l < kL; ++l) {
+      AmpWrite<P> out;
+      if (sqrt_line[l].shift(valid, in[l], out)) {
+        mem.amp[out.plane][out.addr] = out.amp;
+        ++written;
+      }
     }
   }
   probe.load(clocks);
@@ -222,25 +234,32 @@ NLCWFS_HLS_LOOP(a0_gain_loop)
   return nlcwfs::quantise<typename P::Amp>(acc, &sat);
 }
 
+// L phase words a clock, row-major: L consecutive columns of one row, L
+// distinct banks (hls/banks.hpp).
 template <class P, class OutStream, class Probe>
 void unload_phase(OutStream& phase_out, const Memories<P>& mem, Probe& probe) {
-  Link<std::uint16_t> rd;  // the phase memory's read register
+  constexpr int kL = P::kLanes;
+  Link<std::uint16_t> rd[kL];  // the phase banks' read registers
   long clocks = 0;
   int issued = 0, sent = 0;
 NLCWFS_HLS_LOOP(unload_loop)
   while (sent < P::kPixels) {
     NLCWFS_HLS_PRAGMA(HLS PIPELINE II = 1)
     ++clocks;
-    if (rd.valid()) {
-      AxisWord w;
-      w.data = rd.take();
-      w.last = sent == P::kPixels - 1;
-      phase_out.write(w);
-      ++sent;
+    if (rd[0].valid()) {
+      for (int l = 0; l < kL; ++l) {
+        AxisWord w;
+        w.data = rd[l].take();
+        w.last = sent == P::kPixels - 1;
+        phase_out.write(w);
+        ++sent;
+      }
     }
     if (issued < P::kPixels) {
-      rd.put(static_cast<std::uint16_t>(nlcwfs::raw_bits(mem.phase[issued]) & 0xffff));
-      ++issued;
+      for (int l = 0; l < kL; ++l) {
+        rd[l].put(static_cast<std::uint16_t>(nlcwfs::raw_bits(mem.phase[BanksOf<P>::index_of_pixel(issued)]) & 0xffff));
+        ++issued;
+      }
     }
   }
   probe.unload(clocks);

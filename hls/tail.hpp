@@ -20,9 +20,10 @@
 //            added to the convergence metric. With the pupil-amplitude reset
 //            on, inside the pupil the output is a0 e^{i arg x} instead (the
 //            rotation of a0 / K_n by the same direction bits).
-// The amplitude and phase memories are indexed by the pixel address a = row
-// N + column. Each address occurs once per pass, so the phase read and the
-// phase write of one pixel never meet another pixel's.
+// The amplitude and phase memories are L banks (hls/banks.hpp), indexed by
+// the bank map of (row, column); the pupil table by row N + column. Each
+// pixel occurs once per pass, so the phase read and the phase write of one
+// pixel never meet another pixel's.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,7 @@
 #include "fixedpoint/pragma.hpp"
 #include "fixedpoint/saturation.hpp"
 #include "fixedpoint/types.hpp"
+#include "hls/banks.hpp"
 #include "hls/params.hpp"
 #include "hls/relax.hpp"
 
@@ -61,14 +63,14 @@ fx::complex<typename P::Data> tail_unit(const fx::complex<typename P::InvOut>& x
   using DataC = fx::complex<Data>;
   const DataC u(nlcwfs::from_raw<Data>(nlcwfs::raw_bits(xin.re)), nlcwfs::from_raw<Data>(nlcwfs::raw_bits(xin.im)));
   if (c.mode == TailMode::plain) return u;
-  const int a = row * P::N + col;
+  const int a = BanksOf<P>::index(row, col);
   if (c.mode == TailMode::replace) {
     if (row < c.crop_lo || row >= c.crop_hi || col < c.crop_lo || col >= c.crop_hi) return u;
     const auto v = fx::cordic_vector<P::kCordicIters, P::kCordicGuard>(u.re, u.im);
     const typename P::Amp r = P::kVariantUnits ? relaxed_amplitude<P>(v.magnitude, c.amp[a], c.relax, sat) : c.amp[a];
     return fx::cordic_rotate<P::kCordicIters, P::kCordicGuard, Data>(r, v.dirs, &sat);
   }
-  if (!c.pupil[a]) return DataC();
+  if (!c.pupil[row * P::N + col]) return DataC();
   using Angle = typename P::Angle;
   const auto dirs = fx::cordic_vector<P::kCordicIters, P::kCordicGuard>(u.re, u.im).dirs;
   const Angle ang = fx::cordic_angle<Angle, P::kCordicIters, P::kAngleGuard>(dirs);

@@ -78,8 +78,9 @@ KernelResult run_kernel(const KernelRun& in) {
   r.field_re.resize(P::kPixels);
   r.field_im.resize(P::kPixels);
   for (int a = 0; a < P::kPixels; ++a) {
-    r.field_re[a] = mem->frame[a].re.to_double();
-    r.field_im[a] = mem->frame[a].im.to_double();
+    const auto& v = mem->frame[BanksOf<P>::index_of_pixel(a)];  // row-major from the banks
+    r.field_re[a] = v.re.to_double();
+    r.field_im[a] = v.im.to_double();
   }
   r.model = CycleModel::of<P>(tab->config.planes);
   return r;

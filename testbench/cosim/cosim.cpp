@@ -73,7 +73,7 @@ ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_
   m.model_pass = static_cast<std::uint64_t>(k.model.pass());
   m.model_iteration = static_cast<std::uint64_t>(k.model.iteration());
   m.model_frame = static_cast<std::uint64_t>(k.model.frame(k.status.iterations));
-  m.bound_iteration = k.model.bound(1);
+  m.bound_iteration = k.model.bound();
   return m;
 }
 

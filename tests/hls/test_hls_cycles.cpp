@@ -7,7 +7,8 @@
 //          (twiddle multipliers) + 2*16+3 (tail)
 //   load = P N^2 + 23 (square root) + 41 (mean) + 18 (a0); unload = N^2 + 1
 // With the GS variant units (VariantParams): the tail + 2*3+2 (the relaxed
-// amplitude), the load + 18+1 (a0 / K_n).
+// amplitude), the load + 18+1 (a0 / K_n). With L lanes the N^2 of the pass,
+// the P N^2 of the load and the N^2 of the unload become N^2 / L.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -41,8 +42,37 @@ TEST(HlsCycles, ExactFigures) {
   EXPECT_EQ(v.load(), 4 * 16384 + 23 + 41 + 18 + 19);
   EXPECT_EQ(v.frame(10), v.load() + 10 * 167310 + 16385);
   EXPECT_LE(m.ratio_to_bound(), 1.03);
+  EXPECT_EQ(m.latency(20), m.frame(20) - 4 * 16384);
+  EXPECT_EQ(m.frames_per_second(20), 250e6 / double(m.frame(20)));
   std::printf("N 128, P 4: pass %lld, iteration %lld cycles, bound %.0f, ratio %.4f\n",
               static_cast<long long>(m.pass()), static_cast<long long>(m.iteration()), m.bound(), m.ratio_to_bound());
+}
+
+// L lanes at N = 128, P = 4: the pass's fill and flush (339 clocks) stay,
+// the samples divide by L.
+TEST(HlsCycles, ExactFiguresWithLanes) {
+  constexpr CycleModel m4 = CycleModel::of<DefaultParams<128>::WithLanes<4>>(4);
+  static_assert(m4.pass() == 4096 + 339, "pass formula at L = 4");
+  EXPECT_EQ(m4.lanes, 4);
+  EXPECT_EQ(m4.iteration(), 10 * 4435);
+  EXPECT_EQ(m4.bound(), 40960.0);
+  EXPECT_EQ(m4.load(), 4 * 4096 + 23 + 41 + 18);
+  EXPECT_EQ(m4.unload(), 4097);
+  EXPECT_EQ(m4.latency(20), 23 + 41 + 18 + 20 * 44350 + 4097);
+  constexpr CycleModel m16 = CycleModel::of<DefaultParams<128>::WithLanes<16>>(4);
+  EXPECT_EQ(m16.pass(), 1024 + 339);
+  EXPECT_EQ(m16.iteration(), 13630);
+  EXPECT_EQ(m16.load(), 4 * 1024 + 82);
+  EXPECT_EQ(m16.unload(), 1025);
+  EXPECT_EQ(m16.frame(20), 4178 + 20 * 13630 + 1025);
+  EXPECT_EQ(m16.latency(20), 82 + 20 * 13630 + 1025);
+  EXPECT_DOUBLE_EQ(m16.latency_us(20), (82 + 20 * 13630 + 1025) / 250.0);
+  constexpr CycleModel v8 = CycleModel::of<VariantParams<128>::WithLanes<8>>(4);
+  EXPECT_EQ(v8.pass(), 2048 + 339 + 8);
+  EXPECT_EQ(v8.load(), 4 * 2048 + 23 + 41 + 18 + 19);
+  // The target ratio 1.03 is met at L = 1 only (docs/results.md,
+  // "Lanes"): printed, not asserted, at L > 1.
+  std::printf("N 128, P 4, L 4: ratio %.4f; L 16: ratio %.4f\n", m4.ratio_to_bound(), m16.ratio_to_bound());
 }
 
 template <class P>
@@ -70,6 +100,9 @@ TEST(HlsCycles, PassEngineEqualsModel) {
   pass_matches_model<CordicSweepParams<64, 8>>();
   pass_matches_model<VariantParams<32>>();
   pass_matches_model<VariantParams<128>>();
+  pass_matches_model<DefaultParams<128>::WithLanes<4>>();
+  pass_matches_model<DefaultParams<128>::WithLanes<16>>();
+  pass_matches_model<VariantParams<32>::WithLanes<8>>();
 }
 
 // A whole frame: the probe's load, every pass, the unload, each equal to the
