@@ -1,16 +1,9 @@
 // The N x N frame buffer of complex samples ({im, re}, DataW bits each),
 // split into Lanes banks so that Lanes row (or column) engines can read and
-// write Lanes samples per cycle without conflicts (docs/architecture.md,
-// "Lanes"):
-//   element (r, c) lives in bank (r + c) mod Lanes, at address
-//   r * (N / Lanes) + c / Lanes within the bank.
-// Lanes consecutive rows at one column, and Lanes consecutive columns at one
-// row, fall in Lanes different banks; lane i's bank is then (base + i) mod
-// Lanes with base = (r_0 + c_0) mod Lanes, so the lane-to-bank crossbar is a
-// rotation by base, and the read data come back through the inverse rotation
-// one cycle later (the banks' read latency). The address within the bank is
-// unique: for a fixed r, the columns of one bank are one per group of Lanes
-// consecutive columns. Lanes = 1 is one RAM and no crossbar.
+// write Lanes samples per cycle without conflicts: element (r, c) in bank
+// (r + c) mod Lanes at address r * (N / Lanes) + c / Lanes, the map of every
+// banked memory of the loop (rtl/nlcwfs_banked_ram.sv derives it;
+// docs/architecture.md, "Lanes").
 //
 // Read: lanes present (row, col) with re_i in cycle t; data in cycle t + 1.
 // Write: lanes present (row, col, data) with we_i. All lanes of a port act
@@ -30,79 +23,22 @@ module nlcwfs_frame_buffer #(
   input  logic [Lanes*Log2N-1:0]     wcol_i,
   input  logic [Lanes*2*DataW-1:0]   wdata_i
 );
-  // (Lanes are packed into flat vectors: yosys 0.23 reads no multi-dimensional
-  // packed ports.)
-  localparam int unsigned N = 1 << Log2N;
-  localparam int unsigned BankDepth = N * N / Lanes;
-  localparam int unsigned LW = Lanes > 1 ? $clog2(Lanes) : 1;
-
-  if ((Lanes & (Lanes - 1)) != 0 || Lanes > N) begin : g_bad_lanes
-    $error("nlcwfs_frame_buffer: Lanes must be a power of two <= N");
-  end
-
-  localparam int unsigned Log2L = $clog2(Lanes);
-
-  // Bank address of (r, c): r * (N / Lanes) + c / Lanes = {r, c >> log2 Lanes}
-  // (c / Lanes < N / Lanes, a power of two); the low log2 Lanes bits of c
-  // only choose the bank.
-
-  // Bank of lane 0 (the rotation of the crossbar) on each port.
-  logic [LW-1:0] rbase, wbase, rbase_q;
-  if (Lanes > 1) begin : g_base
-    assign rbase = rrow_i[LW-1:0] + rcol_i[LW-1:0];
-    assign wbase = wrow_i[LW-1:0] + wcol_i[LW-1:0];
-  end else begin : g_nobase
-    assign rbase = '0;
-    assign wbase = '0;
-  end
-
-  always_ff @(posedge clk_i) begin
-    if (re_i) rbase_q <= rbase;
-  end
-
-  logic [2*DataW-1:0] bank_rdata [Lanes];
-  for (genvar b = 0; b < Lanes; b++) begin : g_bank
-    // Bank b serves lane (b - base) mod Lanes.
-    logic [LW-1:0] rl, wl;
-    logic [Log2N-1:0]       rr, wr;
-    logic [Log2N-Log2L-1:0] rc_hi, wc_hi;  // column / Lanes
-    assign rl    = LW'(b) - rbase;
-    assign wl    = LW'(b) - wbase;
-    assign rr    = rrow_i[32'(rl)*Log2N+:Log2N];
-    assign rc_hi = rcol_i[32'(rl)*Log2N+Log2L+:Log2N-Log2L];
-    assign wr    = wrow_i[32'(wl)*Log2N+:Log2N];
-    assign wc_hi = wcol_i[32'(wl)*Log2N+Log2L+:Log2N-Log2L];
-    nlcwfs_sdp_ram #(
-      .Width(2 * DataW),
-      .Depth(BankDepth)
-    ) u_ram (
-      .clk_i  (clk_i),
-      .we_i   (we_i),
-      .waddr_i({wr, wc_hi}),
-      .wdata_i(wdata_i[32'(wl)*2*DataW+:2*DataW]),
-      .re_i   (re_i),
-      .raddr_i({rr, rc_hi}),
-      .rdata_o(bank_rdata[b])
-    );
-  end
-
-  // Lane i's data come from bank (base + i) mod Lanes, one cycle later.
-  for (genvar i = 0; i < Lanes; i++) begin : g_lane
-    logic [LW-1:0] bank_of_lane;
-    assign bank_of_lane = rbase_q + LW'(i);
-    assign rdata_o[i*2*DataW+:2*DataW] = bank_rdata[bank_of_lane];
-  end
-
-`ifndef SYNTHESIS
-  // The access pattern the banking relies on: every lane in its own bank.
-  for (genvar i = 1; i < Lanes; i++) begin : g_check
-    logic [LW-1:0] rs, ws;
-    assign rs = rrow_i[i*Log2N+:LW] + rcol_i[i*Log2N+:LW];
-    assign ws = wrow_i[i*Log2N+:LW] + wcol_i[i*Log2N+:LW];
-    always_ff @(posedge clk_i) begin
-      if (re_i) assert (rs == rbase + LW'(i)) else $error("frame buffer: lane %0d read outside its bank", i);
-      if (we_i) assert (ws == wbase + LW'(i)) else $error("frame buffer: lane %0d write outside its bank", i);
-    end
-  end
-`endif
+  nlcwfs_banked_ram #(
+    .Log2N (Log2N),
+    .Width (2 * DataW),
+    .Lanes (Lanes),
+    .Planes(1)
+  ) u_banks (
+    .clk_i   (clk_i),
+    .re_i    (re_i),
+    .rplane_i(1'b0),
+    .rrow_i  (rrow_i),
+    .rcol_i  (rcol_i),
+    .rdata_o (rdata_o),
+    .we_i    ({Lanes{we_i}}),
+    .wplane_i(1'b0),
+    .wrow_i  (wrow_i),
+    .wcol_i  (wcol_i),
+    .wdata_i (wdata_i)
+  );
 endmodule

@@ -3,8 +3,11 @@
 // the iteration count and the status word, and cycle for cycle with
 // hls/cycles.hpp when no stream stalls (testbench/ proves both).
 //
-//   s_axis   detector words in, 16 bits, TLAST on every plane's last word
-//   m_axis   the pupil phase out, 16-bit turns, TLAST on the frame's last word
+//   s_axis   detector words in, Lanes x 16 bits a beat (word k in bits
+//            [16k +: 16], consecutive columns of one row), TLAST on every
+//            plane's last beat
+//   m_axis   the pupil phase out, 16-bit turns, Lanes words a beat likewise,
+//            TLAST on the frame's last beat
 //   reg_*    the register block (rtl/nlcwfs_regs.sv: configuration, start,
 //            status, cycle counters, transfer-table and pupil writes)
 //   start_i  a start pulse besides the CTRL register's; busy_o, done_o (one
@@ -16,9 +19,13 @@
 // start amplitude, pass sequencer, Lanes row/column engines (FFT, transfer
 // multiply, IFFT, tail), the frame buffer (banked by (r + c) mod Lanes), the
 // amplitude, previous-phase and pupil memories, unload, saturation counter.
-// Lanes = 1 is what the C model's schedule defines today; the frame buffer
-// and the sequencer already take Lanes (the amplitude, phase and pupil
-// memories and the reader will be banked the same way for Lanes > 1).
+// Lanes (1, 2, 4, 8, 16; hls::Params::kLanes): Lanes engines in lock step,
+// lane i on lines i, i + Lanes, ... (rtl/nlcwfs_pass_seq.sv); the frame
+// buffer, the amplitude and the previous-phase memories banked by
+// (r + c) mod Lanes (rtl/nlcwfs_banked_ram.sv), so each lane reads and writes
+// its own bank every cycle; the pupil mask replicated per lane (a read-only
+// table of N^2 bits); Lanes words a beat in and out; the metric and the
+// saturation events summed over the lanes (docs/architecture.md, "Lanes").
 //
 // Tables: the twiddle and CORDIC ROMs load the generator's .mem files
 // (TwiddleFile, CordicFile; hls/gen/); the transfer table and the pupil mask
@@ -55,11 +62,11 @@ module nlcwfs_top #(
   input  logic        rst_ni,
   input  logic        s_axis_tvalid_i,
   output logic        s_axis_tready_o,
-  input  logic [15:0] s_axis_tdata_i,
+  input  logic [16*Lanes-1:0] s_axis_tdata_i,
   input  logic        s_axis_tlast_i,
   output logic        m_axis_tvalid_o,
   input  logic        m_axis_tready_i,
-  output logic [15:0] m_axis_tdata_o,
+  output logic [16*Lanes-1:0] m_axis_tdata_o,
   output logic        m_axis_tlast_o,
   input  logic        reg_we_i,
   input  logic [7:0]  reg_addr_i,
@@ -80,8 +87,9 @@ module nlcwfs_top #(
   localparam int unsigned PW = $clog2(MaxPlanes);
   localparam int unsigned LaneSatW = $clog2(6 * Log2N + 10);
 
-  if (Lanes != 1) begin : g_lanes
-    $error("nlcwfs_top: Lanes = %0d: the loop is defined (hls/cycles.hpp) and built for one lane", Lanes);
+  localparam int unsigned Log2L = $clog2(Lanes);
+  if (Lanes != 1 && Lanes != 2 && Lanes != 4 && Lanes != 8 && Lanes != 16) begin : g_lanes
+    $error("nlcwfs_top: Lanes = %0d: allowed 1, 2, 4, 8, 16", Lanes);
   end
 
   // ---- the 1/K_n and 1/K_n^2 words: the CORDIC file's last two ----
@@ -227,10 +235,11 @@ module nlcwfs_top #(
   assign metric_o = metric;
 
   // ---- load and start amplitude ----
-  logic                 load_tready, amp_we, load_phase_we, load_sat;
-  logic [PW+2*Log2N-1:0] amp_waddr;
-  logic [AmpW-1:0]      amp_wdata;
-  logic [2*Log2N-1:0]   load_phase_waddr;
+  logic                   load_tready, amp_we, load_phase_we;
+  logic [$clog2(Lanes+1)-1:0] load_sat;
+  logic [PW-1:0]          amp_wplane;
+  logic [Lanes*Log2N-1:0] amp_wrow, amp_wcol, load_phase_wrow, load_phase_wcol;
+  logic [Lanes*AmpW-1:0]  amp_wdata;
   logic [35:0]          sum;
   logic [AmpW-1:0]      a0;
   logic [1:0]           a0_sat;
@@ -241,7 +250,8 @@ module nlcwfs_top #(
     .AmpW      (AmpW),
     .SqrtGuard (SqrtGuard),
     .GainW     (GainW),
-    .MulLatency(MulLatency)
+    .MulLatency(MulLatency),
+    .Lanes     (Lanes)
   ) u_load (
     .clk_i        (clk_i),
     .rst_ni       (rst_ni),
@@ -256,10 +266,13 @@ module nlcwfs_top #(
     .s_tdata_i    (s_axis_tdata_i),
     .s_tlast_i    (s_axis_tlast_i),
     .amp_we_o     (amp_we),
-    .amp_waddr_o  (amp_waddr),
+    .amp_wplane_o (amp_wplane),
+    .amp_wrow_o   (amp_wrow),
+    .amp_wcol_o   (amp_wcol),
     .amp_wdata_o  (amp_wdata),
     .phase_we_o   (load_phase_we),
-    .phase_waddr_o(load_phase_waddr),
+    .phase_wrow_o (load_phase_wrow),
+    .phase_wcol_o (load_phase_wcol),
     .sum_o        (sum),
     .sat_o        (load_sat),
     .done_o       (load_done),
@@ -335,10 +348,10 @@ module nlcwfs_top #(
   );
 
   // ---- reader: the frame buffer, or a0 on the pupil in the frame's first pass ----
-  logic [Lanes*2*DataW-1:0]      fb_rdata, fb_wdata;
-  logic                          tok_q, pix_q;
-  logic                          pupil_bit;
-  logic [DataW-1:0]              x_re, x_im, y_re, y_im;
+  logic [Lanes*2*DataW-1:0] fb_rdata, fb_wdata;
+  logic                     tok_q, pix_q;
+  logic [Lanes-1:0]         pupil_bit;
+  logic [Lanes*DataW-1:0]   x_re, x_im, y_re, y_im;
 
   nlcwfs_frame_buffer #(
     .Log2N(Log2N),
@@ -355,7 +368,6 @@ module nlcwfs_top #(
     .wcol_i (wr_col),
     .wdata_i(fb_wdata)
   );
-  assign fb_wdata = {y_im, y_re};
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -366,129 +378,174 @@ module nlcwfs_top #(
       pix_q <= rd_pixel;
     end
   end
-  // a0 (ufixed<AmpW, 0>) as Data (fixed<DataW, 1>): the same LSB, one more bit.
-  assign x_re = !pix_q ? '0 : pass_from_init ? (pupil_bit ? {1'b0, a0} : '0) : fb_rdata[DataW-1:0];
-  assign x_im = !pix_q || pass_from_init ? '0 : fb_rdata[2*DataW-1:DataW];
 
-  // ---- the engine ----
-  logic                 amp_re, pupil_re_tail, phase_re_tail, phase_we_tail;
-  logic [2*Log2N-1:0]   amp_raddr, pupil_addr_tail, phase_raddr_tail, phase_waddr_tail;
-  logic [AmpW-1:0]      amp_rdata;
-  logic [AngleW-1:0]    phase_rdata, phase_wdata_tail;
-  logic [LaneSatW-1:0]  lane_sat;
+  // ---- the engines, one per lane, in lock step ----
+  logic [Lanes-1:0]          amp_re_l, pupil_re_l, phase_re_l, phase_we_l, tail_step_l, y_valid_l;
+  logic [Lanes*2*Log2N-1:0]  amp_raddr_l, pupil_addr_l, phase_raddr_l, phase_waddr_l;
+  logic [Lanes*AmpW-1:0]     amp_rdata;
+  logic [Lanes*AngleW-1:0]   phase_rdata, phase_wdata_l;
+  logic [Lanes*64-1:0]       metric_l;
+  logic [Lanes*LaneSatW-1:0] lane_sat_l;
+  // (row, column) of each lane's tail accesses, for the banked memories.
+  logic [Lanes*Log2N-1:0]    amp_rrow, amp_rcol, tph_rrow, tph_rcol, tph_wrow, tph_wcol;
 
-  nlcwfs_lane #(
-    .Log2N       (Log2N),
-    .DataW       (DataW),
-    .CoefW       (CoefW),
-    .AmpW        (AmpW),
-    .CordicIters (CordicIters),
-    .CordicGuard (CordicGuard),
-    .AngleW      (AngleW),
-    .AngleGuard  (AngleGuard),
-    .MulLatency  (MulLatency),
-    .MaxSteps    (MaxSteps),
-    .VariantUnits(VariantUnits),
-    .FwdGrow     (FwdGrow),
-    .InvGrow     (InvGrow),
-    .TwiddleFile (TwiddleFile),
-    .CordicFile  (CordicFile),
-    .TransferFile(TransferFile)
-  ) u_lane (
-    .clk_i        (clk_i),
-    .rst_ni       (rst_ni),
-    .clear_i      (pass_start),
-    .step_i       (pass_step),
-    .mode_i       (pass_mode),
-    .crop_lo_i    (crop_lo),
-    .crop_hi_i    (crop_hi),
-    .pupamp_i     (pupamp),
-    .relax_i      (relax),
-    .a0g_i        (a0g),
-    .inv_gain2_i  (inv_gain2),
-    .x_valid_i    (tok_q),
-    .x_re_i       (x_re),
-    .x_im_i       (x_im),
-    .tail_step_o  (tail_step),
-    .tail_row_i   (tail_row[Log2N-1:0]),
-    .tail_col_i   (tail_col[Log2N-1:0]),
-    .amp_re_o     (amp_re),
-    .amp_addr_o   (amp_raddr),
-    .amp_rdata_i  (amp_rdata),
-    .pupil_re_o   (pupil_re_tail),
-    .pupil_addr_o (pupil_addr_tail),
-    .pupil_rdata_i(pupil_bit),
-    .phase_re_o   (phase_re_tail),
-    .phase_raddr_o(phase_raddr_tail),
-    .phase_rdata_i(phase_rdata),
-    .phase_we_o   (phase_we_tail),
-    .phase_waddr_o(phase_waddr_tail),
-    .phase_wdata_o(phase_wdata_tail),
-    .y_valid_o    (y_valid),
-    .y_re_o       (y_re),
-    .y_im_o       (y_im),
-    .metric_o     (metric),
-    .sat_cnt_o    (lane_sat),
-    .tbl_we_i     (tbl_we),
-    .tbl_addr_i   (tbl_addr),
-    .tbl_wdata_i  (tbl_wdata)
-  );
+  for (genvar i = 0; i < Lanes; i++) begin : g_lane
+    localparam int unsigned D = i * DataW;
+    // a0 (ufixed<AmpW, 0>) as Data (fixed<DataW, 1>): the same LSB, one more bit.
+    assign x_re[D+:DataW] = !pix_q ? '0 : pass_from_init ? (pupil_bit[i] ? {1'b0, a0} : '0) :
+                            fb_rdata[2*D+:DataW];
+    assign x_im[D+:DataW] = !pix_q || pass_from_init ? '0 : fb_rdata[2*D+DataW+:DataW];
+    assign fb_wdata[2*D+:2*DataW] = {y_im[D+:DataW], y_re[D+:DataW]};
+
+    nlcwfs_lane #(
+      .Log2N       (Log2N),
+      .DataW       (DataW),
+      .CoefW       (CoefW),
+      .AmpW        (AmpW),
+      .CordicIters (CordicIters),
+      .CordicGuard (CordicGuard),
+      .AngleW      (AngleW),
+      .AngleGuard  (AngleGuard),
+      .MulLatency  (MulLatency),
+      .MaxSteps    (MaxSteps),
+      .VariantUnits(VariantUnits),
+      .FwdGrow     (FwdGrow),
+      .InvGrow     (InvGrow),
+      .TwiddleFile (TwiddleFile),
+      .CordicFile  (CordicFile),
+      .TransferFile(TransferFile)
+    ) u_lane (
+      .clk_i        (clk_i),
+      .rst_ni       (rst_ni),
+      .clear_i      (pass_start),
+      .step_i       (pass_step),
+      .mode_i       (pass_mode),
+      .crop_lo_i    (crop_lo),
+      .crop_hi_i    (crop_hi),
+      .pupamp_i     (pupamp),
+      .relax_i      (relax),
+      .a0g_i        (a0g),
+      .inv_gain2_i  (inv_gain2),
+      .x_valid_i    (tok_q),
+      .x_re_i       (x_re[D+:DataW]),
+      .x_im_i       (x_im[D+:DataW]),
+      .tail_step_o  (tail_step_l[i]),
+      .tail_row_i   (tail_row[i*Log2N+:Log2N]),
+      .tail_col_i   (tail_col[i*Log2N+:Log2N]),
+      .amp_re_o     (amp_re_l[i]),
+      .amp_addr_o   (amp_raddr_l[i*2*Log2N+:2*Log2N]),
+      .amp_rdata_i  (amp_rdata[i*AmpW+:AmpW]),
+      .pupil_re_o   (pupil_re_l[i]),
+      .pupil_addr_o (pupil_addr_l[i*2*Log2N+:2*Log2N]),
+      .pupil_rdata_i(pupil_bit[i]),
+      .phase_re_o   (phase_re_l[i]),
+      .phase_raddr_o(phase_raddr_l[i*2*Log2N+:2*Log2N]),
+      .phase_rdata_i(phase_rdata[i*AngleW+:AngleW]),
+      .phase_we_o   (phase_we_l[i]),
+      .phase_waddr_o(phase_waddr_l[i*2*Log2N+:2*Log2N]),
+      .phase_wdata_o(phase_wdata_l[i*AngleW+:AngleW]),
+      .y_valid_o    (y_valid_l[i]),
+      .y_re_o       (y_re[D+:DataW]),
+      .y_im_o       (y_im[D+:DataW]),
+      .metric_o     (metric_l[i*64+:64]),
+      .sat_cnt_o    (lane_sat_l[i*LaneSatW+:LaneSatW]),
+      .tbl_we_i     (tbl_we),
+      .tbl_addr_i   (tbl_addr),
+      .tbl_wdata_i  (tbl_wdata)
+    );
+    // A lane's tail addresses are row-major pixel numbers {row, column}.
+    assign {amp_rrow[i*Log2N+:Log2N], amp_rcol[i*Log2N+:Log2N]} = amp_raddr_l[i*2*Log2N+:2*Log2N];
+    assign {tph_rrow[i*Log2N+:Log2N], tph_rcol[i*Log2N+:Log2N]} = phase_raddr_l[i*2*Log2N+:2*Log2N];
+    assign {tph_wrow[i*Log2N+:Log2N], tph_wcol[i*Log2N+:Log2N]} = phase_waddr_l[i*2*Log2N+:2*Log2N];
+
+    // ---- pupil mask, one copy per lane: the reader in the first pass, the tail in support passes ----
+    logic [Log2N-1:0] prow, pcol;
+    assign prow = pass_from_init ? rd_row[i*Log2N+:Log2N] : pupil_addr_l[i*2*Log2N+Log2N+:Log2N];
+    assign pcol = pass_from_init ? rd_col[i*Log2N+:Log2N] : pupil_addr_l[i*2*Log2N+:Log2N];
+    nlcwfs_pupil_mem #(
+      .Log2N   (Log2N),
+      .InitFile(PupilFile)
+    ) u_pupil (
+      .clk_i  (clk_i),
+      .we_i   (pupil_we),
+      .wrow_i (pupil_wrow),
+      .wdata_i(pupil_wdata),
+      .re_i   (pass_from_init ? rd_pixel : pupil_re_l[i]),
+      .row_i  (prow),
+      .col_i  (pcol),
+      .bit_o  (pupil_bit[i])
+    );
+  end
+  // Lock step: lane 0's valid bits stand for every lane's (the memory
+  // enables of the tail are per pixel, so per lane).
+  assign tail_step = tail_step_l[0];
+  assign y_valid   = y_valid_l[0];
+
+`ifndef SYNTHESIS
+  always_ff @(posedge clk_i) begin
+    assert (y_valid_l == {Lanes{y_valid}} && tail_step_l == {Lanes{tail_step}})
+    else $error("nlcwfs_top: the lanes left lock step");
+  end
+`else
+  // The other lanes' valid bits equal lane 0's (checked in simulation above).
+  logic unused_lane_valid;
+  assign unused_lane_valid = ^{tail_step_l, y_valid_l};
+`endif
 
   // ---- amplitude memory: the load writes, the tail reads plane `step` ----
-  nlcwfs_sdp_ram #(
-    .Width(AmpW),
-    .Depth(MaxPlanes * N * N)
+  nlcwfs_banked_ram #(
+    .Log2N (Log2N),
+    .Width (AmpW),
+    .Lanes (Lanes),
+    .Planes(MaxPlanes)
   ) u_amp (
-    .clk_i  (clk_i),
-    .we_i   (amp_we),
-    .waddr_i(amp_waddr),
-    .wdata_i(amp_wdata),
-    .re_i   (amp_re),
-    .raddr_i({pass_step[PW-1:0], amp_raddr}),
-    .rdata_o(amp_rdata)
+    .clk_i   (clk_i),
+    .re_i    (|amp_re_l),
+    .rplane_i(pass_step[PW-1:0]),
+    .rrow_i  (amp_rrow),
+    .rcol_i  (amp_rcol),
+    .rdata_o (amp_rdata),
+    .we_i    ({Lanes{amp_we}}),
+    .wplane_i(amp_wplane),
+    .wrow_i  (amp_wrow),
+    .wcol_i  (amp_wcol),
+    .wdata_i (amp_wdata)
   );
 
   // ---- previous-phase memory: load clears, tail reads/writes, unload reads ----
-  logic               unload_re;
-  logic [2*Log2N-1:0] unload_raddr;
-  nlcwfs_sdp_ram #(
-    .Width(AngleW),
-    .Depth(N * N)
+  logic                   unload_re;
+  logic [Lanes*Log2N-1:0] unload_rrow, unload_rcol;
+  nlcwfs_banked_ram #(
+    .Log2N (Log2N),
+    .Width (AngleW),
+    .Lanes (Lanes),
+    .Planes(1)
   ) u_phase (
-    .clk_i  (clk_i),
-    .we_i   (load_active ? load_phase_we : phase_we_tail),
-    .waddr_i(load_active ? load_phase_waddr : phase_waddr_tail),
-    .wdata_i(load_active ? '0 : phase_wdata_tail),
-    .re_i   (unload_active ? unload_re : phase_re_tail),
-    .raddr_i(unload_active ? unload_raddr : phase_raddr_tail),
-    .rdata_o(phase_rdata)
-  );
-
-  // ---- pupil mask: the reader in the first pass, the tail in support passes ----
-  nlcwfs_pupil_mem #(
-    .Log2N   (Log2N),
-    .InitFile(PupilFile)
-  ) u_pupil (
-    .clk_i  (clk_i),
-    .we_i   (pupil_we),
-    .wrow_i (pupil_wrow),
-    .wdata_i(pupil_wdata),
-    .re_i   (pass_from_init ? rd_pixel : pupil_re_tail),
-    .row_i  (pass_from_init ? rd_row[Log2N-1:0] : pupil_addr_tail[2*Log2N-1:Log2N]),
-    .col_i  (pass_from_init ? rd_col[Log2N-1:0] : pupil_addr_tail[Log2N-1:0]),
-    .bit_o  (pupil_bit)
+    .clk_i   (clk_i),
+    .re_i    (unload_active ? unload_re : |phase_re_l),
+    .rplane_i(1'b0),
+    .rrow_i  (unload_active ? unload_rrow : tph_rrow),
+    .rcol_i  (unload_active ? unload_rcol : tph_rcol),
+    .rdata_o (phase_rdata),
+    .we_i    (load_active ? {Lanes{load_phase_we}} : phase_we_l),
+    .wplane_i(1'b0),
+    .wrow_i  (load_active ? load_phase_wrow : tph_wrow),
+    .wcol_i  (load_active ? load_phase_wcol : tph_wcol),
+    .wdata_i (load_active ? '0 : phase_wdata_l)
   );
 
   // ---- unload ----
   nlcwfs_unload #(
     .Log2N (Log2N),
-    .AngleW(AngleW)
+    .AngleW(AngleW),
+    .Lanes (Lanes)
   ) u_unload (
     .clk_i     (clk_i),
     .rst_ni    (rst_ni),
     .active_i  (unload_active),
     .re_o      (unload_re),
-    .raddr_o   (unload_raddr),
+    .rrow_o    (unload_rrow),
+    .rcol_o    (unload_rcol),
     .rdata_i   (phase_rdata),
     .m_tvalid_o(m_axis_tvalid_o),
     .m_tready_i(m_axis_tready_i),
@@ -497,15 +554,27 @@ module nlcwfs_top #(
     .done_o    (unload_done)
   );
 
-  // ---- saturation events of the frame ----
-  localparam int unsigned IncW = LaneSatW + 2;
+  // ---- the metric and the saturation events, summed over the lanes ----
+  // 64-bit sums that cannot wrap (the metric is < N^2 2^30), so the order
+  // does not matter: the C model sums the lanes at the end of the pass.
+  localparam int unsigned IncW = LaneSatW + Log2L + 2;
+  logic [IncW-1:0] lanes_sat;
+  always_comb begin
+    metric    = '0;
+    lanes_sat = '0;
+    for (int i = 0; i < int'(Lanes); i++) begin
+      metric    = metric + metric_l[i*64+:64];
+      lanes_sat = lanes_sat + IncW'(lane_sat_l[i*LaneSatW+:LaneSatW]);
+    end
+  end
+
   nlcwfs_sat_counter #(
     .IncW(IncW)
   ) u_sat (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
     .clear_i (frame_start),
-    .inc_i   (IncW'(lane_sat) + IncW'(load_sat) + (a0_done ? IncW'(a0_sat) : '0) + IncW'({a0g_done & a0g_sat})),
+    .inc_i   (lanes_sat + IncW'(load_sat) + (a0_done ? IncW'(a0_sat) : '0) + IncW'({a0g_done & a0g_sat})),
     .count_o (sat_count),
     .sticky_o(sat_sticky)
   );

@@ -86,9 +86,13 @@ endfunction()
 # the VARIANTS and RELAX registers).
 set(NLCWFS_HLS_GEN ${PROJECT_BINARY_DIR}/hls/generated)
 set(NLCWFS_RTL_TOPS "32:5:default_dr4:0:" "128:7:default_dr8:0:" "32:5:default_dr4:1:v")
+# Tops with Lanes > 1 (issue 11): n:log2n:cfg:variants:suffix:lanes. Vtop32l4
+# is the N = 32 top with 4 lanes, CI's lanes cosimulation (testbench/cosim
+# rtl_n32l4.cpp).
+set(NLCWFS_RTL_LANE_TOPS "32:5:default_dr4:0:l4:4")
 nlcwfs_rtl_library(nlcwfs_rtl_tops)
 add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
-foreach(top ${NLCWFS_RTL_TOPS})
+foreach(top ${NLCWFS_RTL_TOPS} ${NLCWFS_RTL_LANE_TOPS})
   string(REPLACE ":" ";" parts ${top})
   list(GET parts 0 n)
   list(GET parts 1 log2n)
@@ -99,14 +103,19 @@ foreach(top ${NLCWFS_RTL_TOPS})
   if(len GREATER 4)
     list(GET parts 4 suffix)
   endif()
+  set(lanes 1)
+  if(len GREATER 5)
+    list(GET parts 5 lanes)
+  endif()
   nlcwfs_rtl_model(nlcwfs_rtl_tops PREFIX Vtop${n}${suffix} TOP nlcwfs_top TRACE
-                   PARAMS -GLog2N=${log2n} "-GVariantUnits=1'b${variants}" -GTwiddleFile=\"${NLCWFS_HLS_GEN}/${cfg}_twiddle.mem\"
+                   PARAMS -GLog2N=${log2n} -GLanes=${lanes} "-GVariantUnits=1'b${variants}" -GTwiddleFile=\"${NLCWFS_HLS_GEN}/${cfg}_twiddle.mem\"
                           -GCordicFile=\"${NLCWFS_HLS_GEN}/${cfg}_cordic.mem\")
 endforeach()
 find_package(ZLIB REQUIRED)  # FST waveforms
 target_link_libraries(nlcwfs_rtl_tops PUBLIC ZLIB::ZLIB)
 
 add_library(nlcwfs_cosim STATIC cosim/cosim.cpp cosim/rtl_n32.cpp cosim/rtl_n32v.cpp cosim/rtl_n128.cpp)
+target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp)
 target_include_directories(nlcwfs_cosim PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cosim)
 target_include_directories(nlcwfs_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_compile_definitions(nlcwfs_cosim PRIVATE VM_TRACE=1 VM_TRACE_FST=1)

@@ -16,6 +16,11 @@ namespace cosim {
 
 std::vector<int> rtl_sizes() { return {32, 128}; }
 
+std::vector<int> rtl_lanes(int n) {
+  if (n == 32) return {1, 4};
+  return {1};
+}
+
 bool rtl_built_for(int n) {
   const auto s = rtl_sizes();
   return std::find(s.begin(), s.end(), n) != s.end();
@@ -25,6 +30,15 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
                                       const RtlOptions& opt) {
   if (t.coef_bits != 18 || t.cordic_angles.size() != 16)
     throw std::invalid_argument("cosim: the RTL is built at the default widths (coefficients 18 bits, CORDIC 16)");
+  if (opt.lanes != 1) {
+    if (opt.lanes == 4 && t.n == 32 && !opt.variant_units) return run_rtl_n32l4(t, frames, opt);
+    std::ostringstream s;
+    s << "cosim: no RTL model with " << opt.lanes << " lanes for n = " << t.n
+      << (opt.variant_units ? " with the GS variant units" : "") << "; built lanes at n = " << t.n << ":";
+    for (int l : rtl_lanes(t.n)) s << " " << l;
+    if (opt.variant_units) s << " (more than 1 only without the variant units)";
+    throw std::invalid_argument(s.str());
+  }
   if (opt.variant_units) {
     if (t.n == 32) return run_rtl_n32v(t, frames, opt);
     throw std::invalid_argument("cosim: no RTL model with the GS variant units for n = " + std::to_string(t.n) +
@@ -51,16 +65,24 @@ RtlResult run_rtl(const hls::TableWords& t, const std::vector<std::uint16_t>& wo
   return run_rtl(t, f, opt);
 }
 
-ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words, bool variant_units) {
+ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words, bool variant_units,
+                        int lanes) {
   hls::FixedWidths w;
-  const hls::KernelInstance* inst = hls::find_instance(t.n, w, variant_units);
-  if (!inst)
+  hls::KernelFn fn = nullptr;
+  if (lanes == 1) {
+    const hls::KernelInstance* inst = hls::find_instance(t.n, w, variant_units);
+    if (inst) fn = inst->fn;
+  } else if (lanes == 4 && t.n == 32 && !variant_units && t.coef_bits == 18) {
+    fn = &hls::run_kernel<hls::DefaultParams<32>::WithLanes<4>>;  // the Vtop32l4 model's twin
+  }
+  if (!fn)
     throw std::invalid_argument("cosim: no C model instance for n = " + std::to_string(t.n) +
-                                (variant_units ? " with the GS variant units" : ""));
+                                (variant_units ? " with the GS variant units" : "") + " at " +
+                                std::to_string(lanes) + " lanes");
   hls::KernelRun run;
   run.tables = &t;
   run.words = &words;
-  const hls::KernelResult k = inst->fn(run);
+  const hls::KernelResult k = fn(run);
   ModelResult m;
   m.status = k.status.pack();
   m.phase = k.phase;
@@ -74,6 +96,8 @@ ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_
   m.model_iteration = static_cast<std::uint64_t>(k.model.iteration());
   m.model_frame = static_cast<std::uint64_t>(k.model.frame(k.status.iterations));
   m.bound_iteration = k.model.bound();
+  m.model_latency = static_cast<std::uint64_t>(k.model.latency(k.status.iterations));
+  m.lanes = k.model.lanes;
   return m;
 }
 

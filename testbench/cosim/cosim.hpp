@@ -39,6 +39,7 @@ struct RtlOptions {
   std::uint64_t seed = 1;  // of the stall patterns
   std::string trace_fst;   // a waveform of the run, if set
   bool variant_units = false;  // the top with the GS variant units (built at n = 32)
+  int lanes = 1;               // the top with this many lanes (rtl_lanes(): built at n = 32)
   // Called every 65536 cycles with (cycles so far, cycle budget).
   std::function<void(std::uint64_t, std::uint64_t)> progress;
 };
@@ -68,7 +69,9 @@ struct ModelResult {
   std::vector<std::uint64_t> metrics;
   std::uint64_t load = 0, pass = 0, iteration = 0, unload = 0, frame = 0;  // counted by the C model
   std::uint64_t model_pass = 0, model_iteration = 0, model_frame = 0;     // hls/cycles.hpp
-  double bound_iteration = 0;                                              // 2 (P + 1) N^2
+  double bound_iteration = 0;                                              // 2 (P + 1) N^2 / L
+  std::uint64_t model_latency = 0;  // hls/cycles.hpp latency: last input word to last phase word
+  int lanes = 1;
 };
 
 struct Comparison {
@@ -78,6 +81,8 @@ struct Comparison {
 
 std::vector<int> rtl_sizes();
 bool rtl_built_for(int n);
+// The lane counts an RTL model is built for at grid size n (1 for every size).
+std::vector<int> rtl_lanes(int n);
 
 // Throws std::invalid_argument when no RTL model is built for t.n.
 RtlResult run_rtl(const hls::TableWords& t, const RtlFrame& frame, const RtlOptions& opt = {});
@@ -86,8 +91,10 @@ RtlResult run_rtl(const hls::TableWords& t, const std::vector<std::uint16_t>& wo
 // in between: what a frame leaves behind must not change the next).
 std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                       const RtlOptions& opt = {});
+// lanes: the C model at that many lanes (the same bits, its clocks); built
+// for the lane counts of rtl_lanes.
 ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words,
-                        bool variant_units = false);
+                        bool variant_units = false, int lanes = 1);
 Comparison compare(const ModelResult& c, const RtlResult& r);
 
 }  // namespace cosim

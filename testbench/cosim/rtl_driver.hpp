@@ -7,7 +7,9 @@
 //      the read bus) now reflect this cycle;
 //   3. sample them: a beat moves where both VALID and READY are high;
 //   4. raise the clock: the registers take their next values.
-// The register map is rtl/nlcwfs_regs.sv's.
+// The register map is rtl/nlcwfs_regs.sv's. Lanes: the top's Lanes, the
+// words per AXI4-Stream beat (word k in tdata bits [16k +: 16]; TLAST of a
+// beat is that of its last word).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "cosim.hpp"
@@ -34,8 +37,10 @@ constexpr std::uint8_t kCtrl = 0x00, kPlanes = 0x01, kMaxIter = 0x02, kCropLo = 
                        kTblRe = 0x21, kTblIm = 0x22, kPupilRow = 0x28, kPupilCommit = 0x29, kPupilWord = 0x30;
 }  // namespace reg
 
-template <class V>
+template <class V, int Lanes = 1>
 class RtlDriver {
+  static_assert(Lanes == 1 || Lanes == 2 || Lanes == 4, "RtlDriver: up to 4 lanes (64-bit tdata ports)");
+
  public:
   explicit RtlDriver(const RtlOptions& opt) : opt_(opt), rng_(opt.seed) {
     ctx_ = std::make_unique<VerilatedContext>();
@@ -80,8 +85,8 @@ class RtlDriver {
       // 1. inputs
       const bool offer = next_word < frame.words.size() && !(opt_.stall_in > 0 && gap_in(rng_));
       model_->s_axis_tvalid_i = offer;
-      model_->s_axis_tdata_i = offer ? frame.words[next_word] : 0;
-      model_->s_axis_tlast_i = offer ? is_last(frame, next_word, n) : 0;
+      model_->s_axis_tdata_i = offer ? beat(frame, next_word) : TData(0);
+      model_->s_axis_tlast_i = offer ? is_last(frame, last_of_beat(frame, next_word), n) : 0;
       model_->m_axis_tready_i = !(opt_.stall_out > 0 && gap_out(rng_));
       model_->start_i = frame.start_while_busy && cycles == 1000;
       // 2. combinational outputs of this cycle
@@ -90,12 +95,15 @@ class RtlDriver {
       dump();
       // 3. sample
       if (offer && model_->s_axis_tready_o) {
-        ++next_word;
-        ++r.words_taken;
+        next_word += Lanes;
+        r.words_taken += Lanes;
       }
       if (model_->m_axis_tvalid_o && model_->m_axis_tready_i) {
-        r.phase.push_back(static_cast<std::uint16_t>(model_->m_axis_tdata_o));
-        r.phase_last.push_back(model_->m_axis_tlast_o != 0);
+        const std::uint64_t d = static_cast<std::uint64_t>(model_->m_axis_tdata_o);
+        for (int k = 0; k < Lanes; ++k) {
+          r.phase.push_back(static_cast<std::uint16_t>(d >> (16 * k)));
+          r.phase_last.push_back(k == Lanes - 1 && model_->m_axis_tlast_o != 0);
+        }
       }
       if (model_->metric_valid_o) r.metrics.push_back(model_->metric_o);
       done = model_->done_o != 0;
@@ -121,6 +129,18 @@ class RtlDriver {
   }
 
  private:
+  using TData = std::remove_reference_t<decltype(std::declval<V&>().s_axis_tdata_i)>;
+  // The beat from word i: Lanes words, zeros past the frame's end.
+  static TData beat(const RtlFrame& f, std::size_t i) {
+    std::uint64_t b = 0;
+    for (int k = 0; k < Lanes; ++k)
+      if (i + k < f.words.size()) b |= std::uint64_t(f.words[i + k]) << (16 * k);
+    return static_cast<TData>(b);
+  }
+  static std::size_t last_of_beat(const RtlFrame& f, std::size_t i) {
+    const std::size_t j = i + Lanes - 1;
+    return j < f.words.size() ? j : f.words.size() - 1;
+  }
   static bool is_last(const RtlFrame& f, std::size_t i, int n) {
     if (!f.last.empty()) return f.last[i];
     return (i + 1) % (std::size_t(n) * n) == 0;

@@ -4,7 +4,9 @@
 // change none of them; bad input ends a frame with a defined status instead
 // of a hang (a short plane, a long plane, start while busy, a bad
 // configuration); back-to-back frames start clean. The first difference is
-// printed with its index, both values and the run's inputs.
+// printed with its index, both values and the run's inputs. The 4-lane top
+// (Vtop32l4) gives the one-lane C model's bits, with and without stalls, and
+// ends a short and a long plane and back-to-back frames as one lane does.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -198,6 +200,50 @@ TEST(RtlTop, BackToBackFramesStartClean) {
   const Comparison cb = compare(run_c_model(b.tables, b.words), r[2]);
   EXPECT_TRUE(ca.bit_exact) << "second frame: " << ca.first_difference;
   EXPECT_TRUE(cb.bit_exact) << "third frame: " << cb.first_difference;
+}
+
+// Four lanes: the same bits as the one-lane C model (lanes change timing,
+// never values), 4 words a beat in and out.
+TEST(RtlTop, FourLanesAreBitExactWithOneLane) {
+  RtlOptions opt;
+  opt.lanes = 4;
+  for (std::uint64_t seed : {1, 2}) {
+    const TopCase c = top_case(4.0, seed == 2 ? 1 : 4, seed);
+    expect_bit_exact(c, opt, ("4 lanes, screen seed " + std::to_string(seed)).c_str());
+  }
+  opt.stall_in = 0.3;
+  opt.stall_out = 0.4;
+  opt.seed = 5;
+  expect_bit_exact(top_case(4.0, 1, 5, 6), opt, "4 lanes, random stalls (seed 5)");
+}
+
+// Four lanes: a short plane (TLAST on a beat before the plane's last), a long
+// plane drained to its TLAST, then a good frame bit-exact: nothing leaks.
+TEST(RtlTop, FourLanesEndFramingErrorsAndStartClean) {
+  const TopCase a = top_case(4.0, 1, 12);
+  const std::size_t plane = std::size_t(a.tables.n) * a.tables.n;
+  RtlFrame shrt, lng, good;
+  shrt.words.assign(a.words.begin(), a.words.begin() + static_cast<long>(plane + 100));
+  shrt.last.assign(shrt.words.size(), false);
+  shrt.last[plane - 1] = true;
+  shrt.last[plane + 99] = true;  // plane 2 ends 100 words (25 beats) in
+  lng.words = a.words;
+  lng.words.insert(lng.words.begin() + static_cast<long>(plane), 8, 123);  // plane 1 is 2 beats long
+  lng.last.assign(lng.words.size(), false);
+  lng.last[plane + 7] = true;
+  good.words = a.words;
+  RtlOptions opt;
+  opt.lanes = 4;
+  const std::vector<RtlResult> r = run_rtl_frames(a.tables, {shrt, lng, good}, opt);
+  ASSERT_EQ(r.size(), 3u);
+  ASSERT_FALSE(r[0].hung || r[1].hung);
+  EXPECT_EQ(r[0].status, error_status(true, false, false));
+  EXPECT_EQ(r[0].words_taken, plane + 100);
+  EXPECT_EQ(r[1].status, error_status(false, true, false));
+  EXPECT_EQ(r[1].words_taken, plane + 8) << "drained up to the TLAST, not beyond";
+  EXPECT_TRUE(r[0].phase.empty() && r[1].phase.empty());
+  const Comparison cg = compare(run_c_model(a.tables, a.words), r[2]);
+  EXPECT_TRUE(cg.bit_exact) << "the good frame after the errors: " << cg.first_difference;
 }
 
 }  // namespace

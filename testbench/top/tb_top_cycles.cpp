@@ -1,5 +1,6 @@
-// Cycle counts of the RTL loop (rtl/nlcwfs_top.sv, N = 32; and with the GS
-// variant units, Vtop32v against hls::VariantParams) with no stalls,
+// Cycle counts of the RTL loop (rtl/nlcwfs_top.sv, N = 32; with the GS
+// variant units, Vtop32v against hls::VariantParams; with 4 lanes, Vtop32l4
+// against hls::DefaultParams<32>::WithLanes<4>) with no stalls,
 // against the cycle model (hls/cycles.hpp) and the C model's own count, as
 // exact numbers: the load, every pass (min = max = last), the last loop, the
 // unload, the frame. Also the ratio to the lower bound 2 (P + 1) N^2 per
@@ -87,6 +88,41 @@ void variant_cycles_equal_the_model(bool variants_on) {
 TEST(RtlCycles, EqualTheCycleModelAtN32WithGsVariantUnits) {
   variant_cycles_equal_the_model(false);
   variant_cycles_equal_the_model(true);
+}
+
+// Four lanes: the N^2 of the pass, the P N^2 of the load and the N^2 of the
+// unload become N^2 / 4; the fill, flush and pipeline depth stay.
+TEST(RtlCycles, EqualTheCycleModelAtN32WithFourLanes) {
+  using P = hls::DefaultParams<32>::WithLanes<4>;
+  const test::TopCase c = test::top_case(4.0, 1, 3, 4, 0.0);  // 4 loops, tol 0
+  RtlOptions opt;
+  opt.lanes = 4;
+  const RtlResult r = run_rtl(c.tables, c.words, opt);
+  ASSERT_FALSE(r.hung);
+  const hls::CycleModel m = hls::CycleModel::of<P>(4);
+  // By hand: pass = 1024 / 4 + 62 + 13 + 3 + 2*3*3 + 35 = 387; loop = 3870;
+  //   load = 4*1024/4 + 23 + 41 + 18 = 1106; unload = 1024/4 + 1 = 257
+  EXPECT_EQ(m.pass(), 387);
+  EXPECT_EQ(m.load(), 1106);
+  EXPECT_EQ(r.cycles.pass_min, 387u);
+  EXPECT_EQ(r.cycles.pass_max, 387u);
+  EXPECT_EQ(r.cycles.pass_last, 387u);
+  EXPECT_EQ(r.cycles.iteration_last, 3870u);
+  EXPECT_EQ(r.cycles.load, 1106u);
+  EXPECT_EQ(r.cycles.unload, 257u);
+  EXPECT_EQ(r.cycles.passes, 40u);
+  EXPECT_EQ(r.cycles.frame, 1106u + 4 * 3870u + 257u);
+  EXPECT_EQ(r.cycles.frame, static_cast<std::uint64_t>(m.frame(4)));
+  const ModelResult cm = run_c_model(c.tables, c.words, false, 4);
+  EXPECT_EQ(cm.frame, r.cycles.frame) << "the C model at 4 lanes counts the same clocks";
+  EXPECT_EQ(cm.load, r.cycles.load);
+  EXPECT_EQ(cm.unload, r.cycles.unload);
+  EXPECT_EQ(cm.model_latency, static_cast<std::uint64_t>(m.latency(4)));
+  EXPECT_EQ(r.cycles.start_to_done, r.cycles.frame + 1);
+  std::printf("N 32, P 4, 4 lanes: pass %llu, loop %llu cycles, bound %.0f, ratio %.4f; frame %llu at 4 loops\n",
+              static_cast<unsigned long long>(r.cycles.pass_last),
+              static_cast<unsigned long long>(r.cycles.iteration_last), m.bound(),
+              double(r.cycles.iteration_last) / m.bound(), static_cast<unsigned long long>(r.cycles.frame));
 }
 
 }  // namespace
