@@ -20,17 +20,16 @@ module nlcwfs_banked_ram #(
   parameter int unsigned Log2N  = 7,
   parameter int unsigned Width  = 36,
   parameter int unsigned Lanes  = 1,
-  parameter int unsigned Planes = 1,  // a power of two
-  localparam int unsigned PlaneW = Planes > 1 ? $clog2(Planes) : 1
+  parameter int unsigned Planes = 1   // a power of two
 ) (
   input  logic                       clk_i,
   input  logic                       re_i,
-  input  logic [PlaneW-1:0]          rplane_i,
+  input  logic [$clog2(Planes > 1 ? Planes : 2)-1:0] rplane_i,  // 1 bit, unused, at Planes = 1
   input  logic [Lanes*Log2N-1:0]     rrow_i,   // lane i at [i*Log2N +: Log2N]
   input  logic [Lanes*Log2N-1:0]     rcol_i,
   output logic [Lanes*Width-1:0]     rdata_o,  // lane i at [i*Width +: Width]
   input  logic [Lanes-1:0]           we_i,     // lane i at [i]
-  input  logic [PlaneW-1:0]          wplane_i,
+  input  logic [$clog2(Planes > 1 ? Planes : 2)-1:0] wplane_i,
   input  logic [Lanes*Log2N-1:0]     wrow_i,
   input  logic [Lanes*Log2N-1:0]     wcol_i,
   input  logic [Lanes*Width-1:0]     wdata_i

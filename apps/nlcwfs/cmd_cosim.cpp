@@ -7,8 +7,13 @@
 // WFE of the RTL's phase and of the C model's against the truth. --json keys:
 // bit_exact, first_difference, cycles_per_iteration,
 // bound_cycles_per_iteration, ratio_to_bound, cycles_per_frame, iterations,
-// frame_time_ms_at_250mhz, rms_wfe_nm, fixed_rms_wfe_nm, per_screen.
-// --trace FILE.fst writes the waveform of the first screen's run.
+// frame_time_ms_at_250mhz, rms_wfe_nm, fixed_rms_wfe_nm, per_screen, lanes,
+// frame_latency_us (last input word to last phase word at 250 MHz: the RTL's
+// frame counter less the P N^2 / L input beats; docs/architecture.md, "Lanes").
+// --trace FILE.fst writes the waveform of the first screen's run; --lanes L
+// runs the RTL top with L lanes (refused, naming the built ones, if none is
+// built for that N and L), against the C model at L lanes.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -46,6 +51,7 @@ struct CosimOptions {
   OutputOptions out;
   std::string trace;
   double stall_in = 0.0, stall_out = 0.0;
+  int lanes = 1;
 };
 
 #ifdef NLCWFS_HAVE_VERILATOR
@@ -83,13 +89,22 @@ void run_cosim(const CosimOptions& o) {
     throw std::invalid_argument("cosim: grid n = " + std::to_string(n) + ": the RTL is built for n = " + sizes +
                                 " (--n, or a design that gives one of them)");
   }
+  const std::vector<int> built_lanes = cosim::rtl_lanes(n);
+  if (std::find(built_lanes.begin(), built_lanes.end(), o.lanes) == built_lanes.end()) {
+    std::string lanes;
+    for (int l : built_lanes) lanes += (lanes.empty() ? "" : ", ") + std::to_string(l);
+    throw std::invalid_argument("cosim: --lanes " + std::to_string(o.lanes) + ": the RTL at n = " +
+                                std::to_string(n) + " is built for lanes " + lanes);
+  }
   const hls::TableWords tables = hls::generate_tables(hls::table_spec(setup, gs, hls::FixedWidths()));
   const Simulation sim = simulate_screens(o.sensor);
 
   json per_screen = json::array();
   bool all_exact = true;
   std::string first_difference;
-  double sum_it = 0, sum_rtl = 0, sum_fix = 0, sum_frame = 0;
+  double sum_it = 0, sum_rtl = 0, sum_fix = 0, sum_frame = 0, sum_latency = 0;
+  // Input beats of a frame: the latency runs from the last of them.
+  const std::uint64_t in_beats = std::uint64_t(setup.planes.size()) * std::uint64_t(n) * n / std::uint64_t(o.lanes);
   std::uint64_t iteration_cycles = 0;
   double bound = 0;
   for (std::size_t s = 0; s < sim.screens.size(); ++s) {
@@ -97,8 +112,9 @@ void run_cosim(const CosimOptions& o) {
     long clamped = 0;
     const std::vector<std::uint16_t> words =
         hls::to_detector_words(setup, m.intensities, hls::auto_gain(setup, m.intensities), &clamped);
-    const cosim::ModelResult c = cosim::run_c_model(tables, words);
+    const cosim::ModelResult c = cosim::run_c_model(tables, words, false, o.lanes);
     cosim::RtlOptions opt;
+    opt.lanes = o.lanes;
     opt.stall_in = o.stall_in;
     opt.stall_out = o.stall_out;
     opt.seed = sim.seeds[s];
@@ -130,6 +146,8 @@ void run_cosim(const CosimOptions& o) {
     sum_rtl += rtl.rms_wfe_nm;
     sum_fix += fix.rms_wfe_nm;
     sum_frame += static_cast<double>(r.cycles.frame);
+    const std::uint64_t latency = r.cycles.frame > in_beats ? r.cycles.frame - in_beats : 0;
+    sum_latency += static_cast<double>(latency);
     per_screen.push_back({{"seed", sim.seeds[s]},
                           {"bit_exact", cmp.bit_exact},
                           {"first_difference", cmp.first_difference},
@@ -140,6 +158,8 @@ void run_cosim(const CosimOptions& o) {
                           {"status", r.status},
                           {"cycles_per_frame", r.cycles.frame},
                           {"cycles_model_frame", c.model_frame},
+                          {"cycles_latency", latency},
+                          {"cycles_model_latency", c.model_latency},
                           {"cycles_load", r.cycles.load},
                           {"cycles_pass", r.cycles.pass_last},
                           {"cycles_unload", r.cycles.unload},
@@ -159,20 +179,24 @@ void run_cosim(const CosimOptions& o) {
                   {"iterations", sum_it / k},
                   {"assumed_clock_hz", kAssumedClockHz},
                   {"frame_time_ms_at_250mhz", sum_frame / k / kAssumedClockHz * 1e3},
+                  {"lanes", o.lanes},
+                  {"frame_latency_us", sum_latency / k / kAssumedClockHz * 1e6},
                   {"rms_wfe_nm", sum_rtl / k},
                   {"fixed_rms_wfe_nm", sum_fix / k},
                   {"per_screen", per_screen}};
   if (o.out.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("cosim: N = %d, %zu planes, %zu screen(s) from seed %llu, RTL against the C model\n", n,
-                setup.planes.size(), sim.screens.size(), static_cast<unsigned long long>(sim.seeds.front()));
+    std::printf("cosim: N = %d, %zu planes, %d lane(s), %zu screen(s) from seed %llu, RTL against the C model\n", n,
+                setup.planes.size(), o.lanes, sim.screens.size(), static_cast<unsigned long long>(sim.seeds.front()));
     std::printf("  bit-exact (every phase word, metric, status word): %s\n",
                 all_exact ? "yes" : ("NO: " + first_difference).c_str());
-    std::printf("  cycles per loop %llu, bound 2(P+1)N^2 = %.0f, ratio %.4f\n",
+    std::printf("  cycles per loop %llu, bound 2(P+1)N^2/L = %.0f, ratio %.4f\n",
                 static_cast<unsigned long long>(iteration_cycles), bound, bound > 0 ? iteration_cycles / bound : 0.0);
     std::printf("  loops %.2f (mean), cycles per frame %.0f: %.3f ms at an assumed %.0f MHz clock\n", sum_it / k,
                 sum_frame / k, sum_frame / k / kAssumedClockHz * 1e3, kAssumedClockHz / 1e6);
+    std::printf("  frame latency (last input word to last phase word) %.3f us at %.0f MHz\n",
+                sum_latency / k / kAssumedClockHz * 1e6, kAssumedClockHz / 1e6);
     std::printf("  residual WFE: RTL %.3f nm, C model %.3f nm (mean over screens)\n", sum_rtl / k, sum_fix / k);
     if (!o.trace.empty()) std::printf("  waveform of the first screen: %s\n", o.trace.c_str());
   }
@@ -201,6 +225,8 @@ void register_cosim(CLI::App& app) {
            Bounds::at_least(0.0, 0.95));
   add_real(c, "--stall-out", o->stall_out, "Probability that TREADY of the phase stream is low in a cycle",
            Bounds::at_least(0.0, 0.95));
+  add_integer(c, "--lanes", o->lanes, "Lanes of the RTL top (and of the C model's clocks): 1, 2, 4, 8 or 16", 1, 16,
+              [](long long v) { return v == 1 || v == 2 || v == 4 || v == 8 || v == 16; }, "1, 2, 4, 8 or 16");
   c->callback([o] { run_cosim(*o); });
 }
 
