@@ -88,7 +88,7 @@ module nlcwfs_load #(
   always_comb begin
     beat_sum = '0;
     x        = x0;
-    for (int k = 0; k < int'(Lanes); k++) begin
+    for (int unsigned k = 0; k < Lanes; k++) begin
       x = x0 + Log2N'(k);
       if ({1'b0, y} >= crop_lo_i && {1'b0, y} < crop_hi_i && {1'b0, x} >= crop_lo_i && {1'b0, x} < crop_hi_i)
         beat_sum = beat_sum + 36'(s_tdata_i[16*k+:16]);
@@ -168,7 +168,7 @@ module nlcwfs_load #(
 
   always_comb begin
     sat_o = '0;
-    for (int k = 0; k < int'(Lanes); k++) sat_o = sat_o + SatW'(root_sat[k]);
+    for (int unsigned k = 0; k < Lanes; k++) sat_o = sat_o + SatW'(root_sat[k]);
   end
 
   // The roots run in lock step: root 0's valid stands for all of them.

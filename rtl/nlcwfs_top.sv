@@ -562,7 +562,7 @@ module nlcwfs_top #(
   always_comb begin
     metric    = '0;
     lanes_sat = '0;
-    for (int i = 0; i < int'(Lanes); i++) begin
+    for (int unsigned i = 0; i < Lanes; i++) begin
       metric    = metric + metric_l[i*64+:64];
       lanes_sat = lanes_sat + IncW'(lane_sat_l[i*LaneSatW+:LaneSatW]);
     end
