@@ -88,8 +88,8 @@ set(NLCWFS_HLS_GEN ${PROJECT_BINARY_DIR}/hls/generated)
 set(NLCWFS_RTL_TOPS "32:5:default_dr4:0:" "128:7:default_dr8:0:" "32:5:default_dr4:1:v")
 # Tops with Lanes > 1 (issue 11): n:log2n:cfg:variants:suffix:lanes. Vtop32l4
 # is the N = 32 top with 4 lanes, CI's lanes cosimulation (testbench/cosim
-# rtl_n32l4.cpp).
-set(NLCWFS_RTL_LANE_TOPS "32:5:default_dr4:0:l4:4")
+# rtl_n32l4.cpp); Vtop32l4v the same with the GS variant units.
+set(NLCWFS_RTL_LANE_TOPS "32:5:default_dr4:0:l4:4" "32:5:default_dr4:1:l4v:4")
 nlcwfs_rtl_library(nlcwfs_rtl_tops)
 add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
 foreach(top ${NLCWFS_RTL_TOPS} ${NLCWFS_RTL_LANE_TOPS})
@@ -115,7 +115,7 @@ find_package(ZLIB REQUIRED)  # FST waveforms
 target_link_libraries(nlcwfs_rtl_tops PUBLIC ZLIB::ZLIB)
 
 add_library(nlcwfs_cosim STATIC cosim/cosim.cpp cosim/rtl_n32.cpp cosim/rtl_n32v.cpp cosim/rtl_n128.cpp)
-target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp)
+target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp cosim/rtl_n32l4v.cpp)
 target_include_directories(nlcwfs_cosim PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cosim)
 target_include_directories(nlcwfs_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_compile_definitions(nlcwfs_cosim PRIVATE VM_TRACE=1 VM_TRACE_FST=1)

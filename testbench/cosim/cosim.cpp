@@ -31,12 +31,10 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
   if (t.coef_bits != 18 || t.cordic_angles.size() != 16)
     throw std::invalid_argument("cosim: the RTL is built at the default widths (coefficients 18 bits, CORDIC 16)");
   if (opt.lanes != 1) {
-    if (opt.lanes == 4 && t.n == 32 && !opt.variant_units) return run_rtl_n32l4(t, frames, opt);
+    if (opt.lanes == 4 && t.n == 32) return opt.variant_units ? run_rtl_n32l4v(t, frames, opt) : run_rtl_n32l4(t, frames, opt);
     std::ostringstream s;
-    s << "cosim: no RTL model with " << opt.lanes << " lanes for n = " << t.n
-      << (opt.variant_units ? " with the GS variant units" : "") << "; built lanes at n = " << t.n << ":";
+    s << "cosim: no RTL model with " << opt.lanes << " lanes for n = " << t.n << "; built lanes at n = " << t.n << ":";
     for (int l : rtl_lanes(t.n)) s << " " << l;
-    if (opt.variant_units) s << " (more than 1 only without the variant units)";
     throw std::invalid_argument(s.str());
   }
   if (opt.variant_units) {
@@ -72,8 +70,10 @@ ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_
   if (lanes == 1) {
     const hls::KernelInstance* inst = hls::find_instance(t.n, w, variant_units);
     if (inst) fn = inst->fn;
-  } else if (lanes == 4 && t.n == 32 && !variant_units && t.coef_bits == 18) {
-    fn = &hls::run_kernel<hls::DefaultParams<32>::WithLanes<4>>;  // the Vtop32l4 model's twin
+  } else if (lanes == 4 && t.n == 32 && t.coef_bits == 18 && t.cordic_angles.size() == 16) {
+    // The twins of the Vtop32l4 and Vtop32l4v models.
+    fn = variant_units ? &hls::run_kernel<hls::VariantParams<32>::WithLanes<4>>
+                       : &hls::run_kernel<hls::DefaultParams<32>::WithLanes<4>>;
   }
   if (!fn)
     throw std::invalid_argument("cosim: no C model instance for n = " + std::to_string(t.n) +

@@ -13,6 +13,8 @@ std::vector<RtlResult> run_rtl_n32v(const hls::TableWords& t, const std::vector<
                                     const RtlOptions& opt);
 std::vector<RtlResult> run_rtl_n32l4(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                      const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l4v(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                      const RtlOptions& opt);
 std::vector<RtlResult> run_rtl_n128(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                     const RtlOptions& opt);
 

@@ -217,6 +217,17 @@ TEST(RtlTop, FourLanesAreBitExactWithOneLane) {
   expect_bit_exact(top_case(4.0, 1, 5, 6), opt, "4 lanes, random stalls (seed 5)");
 }
 
+// Four lanes with the GS variant units (Vtop32l4v): the one-lane
+// hls::VariantParams bits, with the units on (pupil-amplitude reset, relax
+// 1.3) and off.
+TEST(RtlTop, FourLanesWithGsVariantsAreBitExactWithOneLane) {
+  RtlOptions opt;
+  opt.lanes = 4;
+  opt.variant_units = true;
+  expect_bit_exact(top_case(4.0, 1, 21, 20, 1e-9, true, 1.3), opt, "4 lanes, pupamp, relax 1.3, seed 21");
+  expect_bit_exact(top_case(4.0, 4, 22, 20, 1e-9, false, 1.0), opt, "4 lanes, variant units off, seed 22");
+}
+
 // Four lanes: a short plane (TLAST on a beat before the plane's last), a long
 // plane drained to its TLAST, then a good frame bit-exact: nothing leaks.
 TEST(RtlTop, FourLanesEndFramingErrorsAndStartClean) {

@@ -125,6 +125,28 @@ TEST(RtlCycles, EqualTheCycleModelAtN32WithFourLanes) {
               double(r.cycles.iteration_last) / m.bound(), static_cast<unsigned long long>(r.cycles.frame));
 }
 
+// Four lanes with the GS variant units: + 8 a pass, + 19 the load.
+TEST(RtlCycles, EqualTheCycleModelAtN32WithFourLanesAndGsVariantUnits) {
+  using P = hls::VariantParams<32>::WithLanes<4>;
+  const test::TopCase c = test::top_case(4.0, 1, 3, 4, 0.0, true, 1.3);  // 4 loops, tol 0
+  RtlOptions opt;
+  opt.lanes = 4;
+  opt.variant_units = true;
+  const RtlResult r = run_rtl(c.tables, c.words, opt);
+  ASSERT_FALSE(r.hung);
+  const hls::CycleModel m = hls::CycleModel::of<P>(4);
+  EXPECT_EQ(m.pass(), 387 + 8);
+  EXPECT_EQ(m.load(), 1106 + 19);
+  EXPECT_EQ(r.cycles.pass_min, 395u);
+  EXPECT_EQ(r.cycles.pass_max, 395u);
+  EXPECT_EQ(r.cycles.load, 1125u);
+  EXPECT_EQ(r.cycles.unload, 257u);
+  EXPECT_EQ(r.cycles.frame, 1125u + 4 * 3950u + 257u);
+  EXPECT_EQ(r.cycles.frame, static_cast<std::uint64_t>(m.frame(4)));
+  const ModelResult cm = run_c_model(c.tables, c.words, true, 4);
+  EXPECT_EQ(cm.frame, r.cycles.frame) << "the C model at 4 lanes counts the same clocks";
+}
+
 }  // namespace
 }  // namespace cosim
 }  // namespace nlcwfs
