@@ -39,6 +39,14 @@ class Fft2 {
   virtual int n() const = 0;
 };
 
+// FFTW wisdom as text: what this process has planned (with the wisdom file
+// read first, as planning does), so that another process plans alike. Empty
+// without FFTW or with NLCWFS_FFTW_WISDOM=none; importing "" does nothing.
+// MPI ranks use it to share rank 0's plans (docs/architecture.md, "The study
+// runner"); imported wisdom wins over the file's.
+std::string export_fft_wisdom();
+void import_fft_wisdom(const std::string& wisdom);
+
 std::unique_ptr<Fft1> make_fft1(FftBackend backend, int n);
 std::unique_ptr<Fft2> make_fft2(FftBackend backend, int n);
 

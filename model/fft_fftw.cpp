@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 
@@ -173,8 +174,39 @@ class FftwFft2 final : public Fft2 {
 
 }  // namespace
 
+std::string export_fft_wisdom() {
+  std::lock_guard<std::mutex> lock(planner_mutex());
+  const std::string wisdom = wisdom_path();
+  if (wisdom.empty()) return std::string();
+  import_wisdom_once(wisdom);
+  char* text = fftw_export_wisdom_to_string();
+  if (!text) throw std::runtime_error("FFTW could not export its wisdom");
+  std::string out(text);
+  std::free(text);  // fftw_export_wisdom_to_string allocates with malloc
+  return out;
+}
+
+void import_fft_wisdom(const std::string& text) {
+  if (text.empty()) return;
+  std::lock_guard<std::mutex> lock(planner_mutex());
+  const std::string wisdom = wisdom_path();
+  if (wisdom.empty()) return;  // estimated plans: nothing to share
+  import_wisdom_once(wisdom);  // first, so the imported plans win
+  if (!fftw_import_wisdom_from_string(text.c_str()))
+    throw std::runtime_error("FFTW refused the imported wisdom (" + std::to_string(text.size()) + " bytes)");
+}
+
 std::unique_ptr<Fft1> make_fftw_fft1(int n) { return std::make_unique<FftwFft1>(n); }
 std::unique_ptr<Fft2> make_fftw_fft2(int n) { return std::make_unique<FftwFft2>(n); }
 
+}  // namespace nlcwfs
+#else
+#include <string>
+
+#include "model/fft.hpp"
+
+namespace nlcwfs {
+std::string export_fft_wisdom() { return std::string(); }
+void import_fft_wisdom(const std::string&) {}
 }  // namespace nlcwfs
 #endif

@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "apps/nlcwfs/commands.hpp"
 #include "apps/nlcwfs/study_report.hpp"
@@ -24,6 +25,7 @@
 #include "apps/nlcwfs/typed_flags.hpp"
 #ifdef NLCWFS_HAVE_MPI
 #include "apps/nlcwfs/study_mpi.hpp"
+#include "model/fft.hpp"
 #endif
 
 namespace nlcwfs::app {
@@ -117,6 +119,18 @@ StudySteps study_steps(const StudyOptions& o) {
     for (std::size_t i = 0; i < done.size(); ++i)
       if (!done[i]) todo.push_back(int(i));
     return todo;
+  };
+  // The FFT sizes a point plans depend only on its grid and oversampling:
+  // one point of each such configuration, thrown away, plans them all.
+  steps.plan = [st] {
+    std::set<std::pair<int, int>> planned;
+    PointRunner runner;
+    for (std::size_t c = 0; c < st->configs.size(); ++c) {
+      const SensorOptions& so = st->configs[c].options;
+      if (parse_fft_backend(so.fft) != FftBackend::fftw) continue;
+      if (planned.insert({st->prepared[c].stream.setup.grid.n, so.oversample}).second)
+        runner.run(st->prepared, int(c), 0);
+    }
   };
   // With many configurations a worker takes one whole (its points still to
   // do), so it builds each reconstructor once; with few, single points, so

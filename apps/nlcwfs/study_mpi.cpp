@@ -20,6 +20,7 @@
 
 #include "apps/nlcwfs/progress.hpp"
 #include "apps/nlcwfs/worker_pool.hpp"
+#include "model/fft.hpp"
 
 namespace nlcwfs::app {
 namespace {
@@ -292,6 +293,28 @@ Failure feed(const StudySteps& steps, const std::vector<std::vector<int>>& tasks
   }
 }
 
+// A measured FFTW plan depends on timings: ranks measuring at the same time
+// could choose different plans and differ in the last bits. Rank 0 makes
+// every plan the points need (reading the wisdom file first, as any run
+// does) and gives its wisdom to the others, which then measure none, so the
+// ranks compute with one process's plans (docs/usage.md, "Studies on a cluster").
+Failure share_plans(const StudySteps& steps, bool nothing_to_do, const MpiSession& mpi) {
+  std::string wisdom;
+  Failure f;
+  if (mpi.rank() == 0 && !nothing_to_do) f = attempt([&] {
+      steps.plan();
+      wisdom = export_fft_wisdom();
+    });
+  f = agree(f, mpi);
+  if (f.real()) return f;
+  unsigned long long n = wisdom.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  wisdom.resize(std::size_t(n));
+  MPI_Bcast(wisdom.data(), int(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (mpi.rank() != 0) f = attempt([&] { import_fft_wisdom(wisdom); });
+  return agree(f, mpi);
+}
+
 }  // namespace
 
 int launched_rank() {
@@ -348,6 +371,7 @@ void run_study_over_ranks(const StudySteps& steps, int threads) {
   todo.resize(std::size_t(header[0]));
   MPI_Bcast(todo.data(), header[0], MPI_INT, 0, MPI_COMM_WORLD);
   const std::vector<std::vector<int>> tasks = steps.tasks(todo, header[1]);
+  stop_if(share_plans(steps, todo.empty(), mpi));
 
   if (mpi.rank() == 0) {
     {

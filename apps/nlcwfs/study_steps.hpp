@@ -20,6 +20,10 @@ struct StudySteps {
   // The writer: the output folder and the store; returns the points still
   // to do, in index order.
   std::function<std::vector<int>()> open;
+  // The writer under MPI, before any other rank computes: makes every FFT
+  // plan the points need (docs/architecture.md, "The study runner"), so the
+  // ranks can share its plans instead of measuring their own.
+  std::function<void()> plan;
   // The points to do grouped into tasks for `workers` workers in all (the
   // grouping changes speed, never results).
   std::function<std::vector<std::vector<int>>(const std::vector<int>& todo, int workers)> tasks;

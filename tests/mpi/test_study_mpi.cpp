@@ -3,7 +3,8 @@
 // file and the store's result rows), each rank with its own --threads; an
 // mpirun killed mid-way resumes under mpirun to the same bytes; bad input,
 // found on every rank or on rank 0 alone, fails the run with one message and
-// leaves the folder as it was. Built only with -DNLCWFS_MPI=ON (label mpi).
+// leaves the folder as it was; with --fft fftw the ranks plan with rank 0's
+// FFTW wisdom. Built only with -DNLCWFS_MPI=ON (label mpi).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -182,6 +183,37 @@ TEST_F(StudyMpi, ProgressOnMpirunsTerminalCountsEveryRank) {
   EXPECT_TRUE(contains(r.out, "results in tty/")) << r.out;
 }
 
+// With --fft fftw and a fresh wisdom file per rank (mpirun's MPMD form gives
+// each rank its own NLCWFS_FFTW_WISDOM), each rank would measure its own
+// plans at the same time as the other. Rank 0 plans first and gives the
+// others its wisdom: rank 1 measures nothing, so its file is never written
+// (without the sharing it is written every time: that check fails reliably;
+// whether two concurrent measurements choose different plans, and so differ
+// in bits, is up to the timings: in the one run tried without the sharing
+// study.json differed too, but that cannot be made to happen on demand),
+// and the run has the bytes of one process planning with rank 0's file.
+TEST_F(StudyMpi, RanksShareRankZerosFftwPlans) {
+  const std::vector<std::string> study =
+      kPlacement + std::vector<std::string>{"--fft", "fftw", "--threads", "1", "--out", "ranks"};
+  const std::string w0 = (dir_ / "wisdom-0").string(), w1 = (dir_ / "wisdom-1").string();
+  const Started s = start_mpirun(std::vector<std::string>{"-np", "1", "/usr/bin/env", "NLCWFS_FFTW_WISDOM=" + w0,
+                                                          NLCWFS_EXE} +
+                                     study +
+                                     std::vector<std::string>{":", "-np", "1", "/usr/bin/env",
+                                                              "NLCWFS_FFTW_WISDOM=" + w1, NLCWFS_EXE} +
+                                     study,
+                                 "fftw");
+  const Result r = collect_run(s.pid, s.out, s.err);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_TRUE(fs::exists(w0)) << "rank 0 measured the plans and kept them";
+  EXPECT_FALSE(fs::exists(w1)) << "rank 1 measured plans of its own";
+  const Result one = run_nlcwfs(kPlacement + std::vector<std::string>{"--fft", "fftw", "--threads", "2", "--out", "one"},
+                                work_, dir_ / "stdout", dir_ / "stderr", {"NLCWFS_FFTW_WISDOM=" + w0});
+  ASSERT_EQ(one.rc, 0) << one.err;
+  expect_same_folders("one", "ranks");
+  EXPECT_EQ(store_rows("one.sqlite"), store_rows("ranks.sqlite"));
+}
+
 // SIGTERM to mpirun (what a batch system sends when a job's time is up):
 // rank 0 removes its partial folder, the store keeps the points that reached
 // it, and --resume under mpirun computes only the others and ends with the
@@ -196,6 +228,7 @@ TEST_F(StudyMpi, KilledMpiStudyResumesToTheSameBytes) {
     fs::remove_all(path("cut"));
     fs::remove(path("cut.sqlite"));
     fs::remove(path("cut.sqlite-journal"));
+    fs::remove(path("cut.sqlite-wal"));
     const Started s = start_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "cut"}, "cut");
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     ::kill(s.pid, SIGTERM);
