@@ -1,7 +1,10 @@
 // `nlcwfs cosim --lanes L` (issue 11): the real binary on the D/r0 = 4 design
 // (N = 32). With Verilator: at L = 4 bit-exact, the keys lanes and
 // frame_latency_us, the clocks of hls/cycles.hpp at N = 32, P = 4, L = 4
-// (pass 387, load 1106, unload 257) and the latency equal to the model's;
+// (the default method on the top with the GS variant units: pass 395, load
+// 1125; the plain loop, --pupil-amplitude off --relax 1, on the plain top:
+// pass 387, load 1106; unload 257 on both) and the latency equal to the
+// model's;
 // an L without a Verilated top, or not a lane count, exits 2 naming the value
 // and the allowed ones.
 #include <gtest/gtest.h>
@@ -30,23 +33,32 @@ class CosimLanes : public ScratchFolderTest {
 
 #ifdef NLCWFS_HAVE_VERILATOR
 
-TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
-  const Result r = nlcwfs({"cosim", "--json", "--lanes", "4"});
-  ASSERT_EQ(r.rc, 0) << r.err;
-  const json j = json::parse(r.out);
+// One 4-lane run, checked against the clocks of its top: a pass of
+// `pass` clocks, the load `load`, and `tail` clocks from the last input word
+// to the start of the first pass.
+void expect_four_lane_clocks(const json& j, int pass, int load, int tail) {
   EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
   EXPECT_EQ(j["lanes"], 4);
-  EXPECT_EQ(j["cycles_per_iteration"], 3870);  // 10 passes of 256 + 131
+  EXPECT_EQ(j["cycles_per_iteration"], 10 * pass);
   EXPECT_EQ(j["bound_cycles_per_iteration"], 2560.0);
   ASSERT_EQ(j["per_screen"].size(), 1u);
   const json& s = j["per_screen"][0];
   EXPECT_EQ(s["cycles_per_frame"], s["cycles_model_frame"]);
-  EXPECT_EQ(s["cycles_load"], 1106);
+  EXPECT_EQ(s["cycles_load"], load);
   EXPECT_EQ(s["cycles_unload"], 257);
   EXPECT_EQ(s["cycles_latency"], s["cycles_model_latency"]);
   const int loops = s["iterations"].get<int>();
-  EXPECT_EQ(s["cycles_latency"], 82 + loops * 3870 + 257);
-  EXPECT_DOUBLE_EQ(j["frame_latency_us"].get<double>(), (82 + loops * 3870 + 257) / 250.0);
+  EXPECT_EQ(s["cycles_latency"], tail + loops * 10 * pass + 257);
+  EXPECT_DOUBLE_EQ(j["frame_latency_us"].get<double>(), (tail + loops * 10 * pass + 257) / 250.0);
+}
+
+TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
+  // The default method: the variant units' 8 clocks a pass and 19 at load.
+  const Result r = nlcwfs({"cosim", "--json", "--lanes", "4"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["variant_units"], true);
+  expect_four_lane_clocks(j, 256 + 139, 1125, 101);
   // The same screen at one lane: the same phase, so the same residual.
   const Result one = nlcwfs({"cosim", "--json"});
   ASSERT_EQ(one.rc, 0) << one.err;
@@ -54,6 +66,12 @@ TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
   EXPECT_EQ(k["lanes"], 1);
   EXPECT_EQ(k["rms_wfe_nm"], j["rms_wfe_nm"]);
   EXPECT_EQ(k["iterations"], j["iterations"]);
+  // The plain loop runs on the plain 4-lane top.
+  const Result plain = nlcwfs({"cosim", "--json", "--lanes", "4", "--pupil-amplitude", "off", "--relax", "1"});
+  ASSERT_EQ(plain.rc, 0) << plain.err;
+  const json p = json::parse(plain.out);
+  EXPECT_EQ(p["variant_units"], false);
+  expect_four_lane_clocks(p, 256 + 131, 1106, 82);
 }
 
 TEST_F(CosimLanes, RefusesALaneCountWithoutATop) {

@@ -219,35 +219,44 @@ TEST_F(StudyMpi, RanksShareRankZerosFftwPlans) {
 // it, and --resume under mpirun computes only the others and ends with the
 // bytes of an uninterrupted run.
 TEST_F(StudyMpi, KilledMpiStudyResumesToTheSameBytes) {
+  // A study with enough points that a signal can land between the first
+  // and the last commit (with the WAL store its 60-point sibling computes
+  // all its points within ~50 ms of a ~0.25 s run, mostly MPI start-up).
+  const std::vector<std::string> study{"study", "placement", "--dr0",      "4", "--screens", "4",  "--trials",
+                                       "59",    "--oversample", "1",     "--max-iter", "5"};
+  const int points = 240;
   const auto t0 = std::chrono::steady_clock::now();
-  ok_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "whole"});
+  ok_mpi(2, study + std::vector<std::string>{"--threads", "1", "--out", "whole"});
   const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  double delay = 0.5 * full_s;
+  // Bisection on the delay of the signal: `early` never had a point stored,
+  // `late` had the study finished; the window between them holds the cut.
+  double early = 0.0, late = full_s;
   bool midway = false;
-  for (int attempt = 0; attempt < 8 && !midway; ++attempt) {
+  for (int attempt = 0; attempt < 12 && !midway; ++attempt) {
+    const double delay = 0.5 * (early + late);
     fs::remove_all(path("cut"));
     fs::remove(path("cut.sqlite"));
     fs::remove(path("cut.sqlite-journal"));
     fs::remove(path("cut.sqlite-wal"));
-    const Started s = start_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "cut"}, "cut");
+    const Started s = start_mpi(2, study + std::vector<std::string>{"--threads", "1", "--out", "cut"}, "cut");
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     ::kill(s.pid, SIGTERM);
     const int rc = wait_for(s);
     const int stored_rc = run({"study", "export", "--store", "cut.sqlite", "--out", "cut-export"}).rc;
     if (rc == 0 || stored_rc == 0) {  // finished before the signal: cut earlier
       fs::remove_all(path("cut-export"));
-      delay *= 0.5;
+      late = delay;
       continue;
     }
     EXPECT_FALSE(fs::exists(path("cut"))) << "the partial folder must be removed";
-    const Result resumed = ok_mpi(2, kPlacement + std::vector<std::string>{"--threads", "1", "--out", "cut", "--resume"});
+    const Result resumed = ok_mpi(2, study + std::vector<std::string>{"--threads", "1", "--out", "cut", "--resume"});
     const int kept = points_from_store(resumed.out);
     if (kept <= 0) {  // killed before the first point was stored: cut later
-      delay *= 2.0;
+      early = delay;
       continue;
     }
     midway = true;
-    EXPECT_LT(kept, kPlacementPoints) << resumed.out;
+    EXPECT_LT(kept, points) << resumed.out;
     expect_same_folders("whole", "cut");
     EXPECT_EQ(store_rows("whole.sqlite"), store_rows("cut.sqlite"));
   }
