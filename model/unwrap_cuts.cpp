@@ -152,8 +152,13 @@ Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight, Cut
       if (res[a].sign != res[b].sign && len <= max_length) cand.emplace_back(len, a, b);
     }
   }
-  std::stable_sort(cand.begin(), cand.end(),
-                   [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); });
+  // At equal length a pair comes before a connection to the edge: a residue
+  // next to both its opposite and the edge must pair, or the opposite one is
+  // left uncut (docs/results.md, "Unwrapping": the fixed engine's seed 548).
+  std::stable_sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) {
+    const bool x_edge = std::get<2>(x) < 0, y_edge = std::get<2>(y) < 0;
+    return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) < std::get<0>(y) : (!x_edge && y_edge);
+  });
   std::vector<bool> done(res.size(), false);
   Cutter cut{wx, wy, cut_weight};
   for (const auto& [len, a, b] : cand) {

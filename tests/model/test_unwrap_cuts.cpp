@@ -102,6 +102,26 @@ TEST(UnwrapCuts, WithoutResiduesIsPlainLeastSquaresBitForBit) {
   EXPECT_TRUE((unwrap_cuts(w, m) == unwrap_weighted(w, m)).all());
 }
 
+TEST(UnwrapCuts, AtEqualLengthThePairWinsOverTheEdge) {
+  // The cliff with one pixel above the pair taken out of the mask (a dark
+  // pixel): the upper residue is then one loop from both its partner and the
+  // mask's edge, the lower one two loops from the edge. Cutting the upper one
+  // to the edge left the lower one uncut and the 2 pi error spread (the fixed
+  // engine's seed 548, docs/results.md "Unwrapping"); the pair must win.
+  Mask m = disk();
+  m(kRow0 - 2, kCol0 - 1) = false;
+  const Image truth = cliff_phase(), w = wrapped_of(truth, m);
+  const Eigen::ArrayXXi q = residues(w, m);
+  ASSERT_EQ(q.abs().sum(), 2);
+  ASSERT_NE(q(kRow0 - 1, kCol0 - 1), 0);
+  ASSERT_NE(q(kRow0, kCol0 - 1), 0);
+  CutStats st;
+  const double cut = max_err_piston_removed(unwrap_cuts(w, m, 1e-3, &st), truth, m);
+  std::printf("max error with cuts %.5f rad (%d residues, %d cut edges)\n", cut, st.residues, st.cut_edges);
+  EXPECT_EQ(st.cut_edges, 1);  // the one edge the pair shares
+  EXPECT_LT(cut, 0.01);
+}
+
 TEST(UnwrapCuts, LongPairsAreNotCutByDefault) {
   // A longer cliff, 4 exp(-((r - r0) / 3)^2) rad, is over pi on three rows:
   // its pair is 3 loops apart; length 1 leaves it, length 8 cuts it.
