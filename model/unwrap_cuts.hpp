@@ -14,8 +14,12 @@
 // Pairing is greedy over all candidate connections, shortest first (a
 // residue to an opposite one: the Manhattan distance between their loops; a
 // residue to the mask's edge: the distance to the nearest loop that is not
-// inside the mask). The cut weight is small but not 0, so the problem stays
-// connected even where cuts run from edge to edge.
+// inside the mask); at equal length, connections between two residues come
+// before those to the edge. Why: a residue one loop from both its opposite
+// and the edge was cut to the edge, which left its opposite uncut and the
+// 2 pi error spread (docs/results.md, "Unwrapping": the fixed engine's seed
+// 548, 20.94 nm against 8.68 nm wrapped). The cut weight is small but not 0,
+// so the problem stays connected even where cuts run from edge to edge.
 //
 // Only connections up to max_length loops are cut; the default, 1, cuts only
 // adjacent pairs (one steep edge) and residues next to the mask's edge. Why:

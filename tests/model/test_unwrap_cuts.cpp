@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "bench/issue9_setup.hpp"
 #include "model/constants.hpp"
 #include "model/design.hpp"
 #include "model/evaluate.hpp"
@@ -204,6 +205,44 @@ TEST(UnwrapCuts, FixesIssue9sFailedScreen) {
   EXPECT_GT(plain.rms_wfe_nm, 2.0 + 1.1 * plain.rms_wfe_wrapped_nm);  // failed with the old unwrapper
   EXPECT_LE(cuts.rms_wfe_nm, 2.0 + 1.1 * cuts.rms_wfe_wrapped_nm);
   EXPECT_LT(cuts.rms_wfe_nm, 1.0);
+}
+
+TEST(UnwrapCuts, Seed6sTruthHoldsTheResiduePairAtThePupilsEdge) {
+  // The default configuration's screen seed 6 (the N = 128 cosimulation's
+  // failed unwrap, docs/results.md "Bit-exactness and cycles, cosimulated"):
+  // the truth at the detector's pitch is steeper than pi per pixel at the
+  // pupil's edge, so its own wrapped phase holds the residue pair the
+  // reconstruction holds, each residue one loop from the edge. This pins the
+  // figures that section gives; the unwrapper does not fix the screen.
+  if (!fft_backend_available(FftBackend::fftw)) GTEST_SKIP() << "the screen was measured with FFTW";
+  double r0 = 0;
+  const SensorSetup base = bench::issue9_setup("default", r0);
+  const Measurement m = bench::issue9_screens(base, r0, 4, 1, 6, FftBackend::fftw)[0];
+  const Mask pupil = circular_mask(base.grid, base.diameter);
+  const Eigen::ArrayXXi q = residues(wrapped_of(m.true_phase, pupil), pupil);
+  EXPECT_EQ(q.abs().sum(), 2);
+  EXPECT_EQ(q(62, 49), -1);
+  EXPECT_EQ(q(65, 49), 1);
+  for (int r = 63; r <= 65; ++r) EXPECT_GT(std::abs(m.true_phase(r, 50) - m.true_phase(r, 49)), kPi) << "row " << r;
+  // The default method, planes far first as the design calculator lists them.
+  SensorSetup s = base;
+  std::vector<Image> frames;
+  for (int i = 3; i >= 0; --i) {
+    s.planes[std::size_t(3 - i)] = base.planes[std::size_t(i)];
+    frames.push_back(m.intensities[std::size_t(i)]);
+  }
+  GsConfig cfg;
+  cfg.fft = FftBackend::fftw;
+  const GsResult r = GsReconstructor(s, cfg).run(frames);
+  const Score sc = score_reconstruction(s, r, m);
+  CutStats st;
+  unwrap_cuts(r.phase, pupil, 1e-3, &st);
+  std::printf("seed 6: %d loops, unwrapped %.2f nm, wrapped %.2f nm, %d residues, %d cut edges\n", r.iterations,
+              sc.rms_wfe_nm, sc.rms_wfe_wrapped_nm, st.residues, st.cut_edges);
+  EXPECT_LT(sc.rms_wfe_wrapped_nm, 10.0);  // a good reconstruction modulo 2 pi
+  const Eigen::ArrayXXi qr = residues(r.phase, pupil);
+  EXPECT_EQ(qr(62, 49), -1);
+  EXPECT_EQ(qr(65, 49), 1);
 }
 
 TEST(UnwrapWeightedEdges, UnitWeightsAreUnwrapWeightedAndBadWeightsAreRefused) {
