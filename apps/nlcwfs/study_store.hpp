@@ -47,7 +47,6 @@ class StudyStore {
   sqlite3* db_ = nullptr;
   nlohmann::json description_;
   std::unique_ptr<std::mutex> mutex_;
-  bool wal_ = false;  // a study's store, written through a WAL log (study_store.cpp)
 };
 
 // Where a study keeps its store without --store: next to the --out folder,

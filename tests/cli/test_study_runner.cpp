@@ -100,7 +100,6 @@ TEST_F(StudyRunner, KilledStudyResumesToTheSameBytes) {
     for (int attempt = 0; attempt < 8 && !midway; ++attempt) {
       fs::remove_all(path("cut"));
       fs::remove(path("cut.sqlite"));
-      fs::remove(path("cut.sqlite-wal"));  // a log of an earlier attempt must not meet a new store
       const Started s = start(kPlacement + std::vector<std::string>{"--threads", "2", "--out", "cut"}, "cut");
       std::this_thread::sleep_for(std::chrono::duration<double>(delay));
       ::kill(s.pid, sig);
