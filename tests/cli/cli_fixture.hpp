@@ -74,13 +74,19 @@ class CliFixture : public ScratchFolderTest {
 
   // Start a run in work/ and return at once (stdout, stderr to files named by `tag`).
   Started start(const std::vector<std::string>& args, const std::string& tag) {
+    std::vector<std::string> argv{NLCWFS_EXE};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return start_program(argv, tag);
+  }
+
+  // Start any program (argv[0] a path) in work/ likewise.
+  Started start_program(const std::vector<std::string>& argv_s, const std::string& tag) {
     Started s;
     s.out = dir_ / (tag + ".out");
     s.err = dir_ / (tag + ".err");
-    std::vector<std::string> argv_s{NLCWFS_EXE};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<std::string> copy = argv_s;
     std::vector<char*> argv;
-    for (auto& a : argv_s) argv.push_back(a.data());
+    for (auto& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
@@ -88,9 +94,12 @@ class CliFixture : public ScratchFolderTest {
     posix_spawn_file_actions_addopen(&fa, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&fa, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addchdir_np(&fa, work_.c_str());
-    const int e = posix_spawn(&s.pid, NLCWFS_EXE, &fa, nullptr, argv.data(), environ);
+    const int e = posix_spawn(&s.pid, argv[0], &fa, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&fa);
-    if (e != 0) ADD_FAILURE() << "cannot start " << NLCWFS_EXE << ": " << std::strerror(e);
+    if (e != 0) {
+      ADD_FAILURE() << "cannot start " << argv_s[0] << ": " << std::strerror(e);
+      s.pid = -1;
+    }
     return s;
   }
 

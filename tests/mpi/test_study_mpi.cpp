@@ -44,50 +44,16 @@ class StudyMpi : public CliFixture {
 
   // `mpirun --oversubscribe mpirun_args...` in work/, not waited for.
   Started start_mpirun(const std::vector<std::string>& mpirun_args, const std::string& tag) {
-    Started s;
-    s.out = dir_ / (tag + ".out");
-    s.err = dir_ / (tag + ".err");
-    std::vector<std::string> argv_s{NLCWFS_MPIEXEC, "--oversubscribe"};
-    argv_s.insert(argv_s.end(), mpirun_args.begin(), mpirun_args.end());
-    std::vector<char*> argv;
-    for (auto& a : argv_s) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&fa, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addchdir_np(&fa, work_.c_str());
-    const int e = posix_spawn(&s.pid, NLCWFS_MPIEXEC, &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (e != 0) ADD_FAILURE() << "cannot start " << NLCWFS_MPIEXEC << ": " << std::strerror(e);
-    return s;
+    return start_program(std::vector<std::string>{NLCWFS_MPIEXEC, "--oversubscribe"} + mpirun_args, tag);
   }
   // `mpirun -np ranks --oversubscribe nlcwfs args...`, not waited for.
   Started start_mpi(int ranks, const std::vector<std::string>& args, const std::string& tag) {
     return start_mpirun(std::vector<std::string>{"-np", std::to_string(ranks), NLCWFS_EXE} + args, tag);
   }
   // Any program in work/, waited for.
-  Result run_program(const std::vector<std::string>& argv_s) {
-    Started s;
-    s.out = dir_ / "program.out";
-    s.err = dir_ / "program.err";
-    std::vector<std::string> copy = argv_s;
-    std::vector<char*> argv;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, s.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&fa, 2, s.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addchdir_np(&fa, work_.c_str());
-    const int e = posix_spawn(&s.pid, argv[0], &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (e != 0) {
-      ADD_FAILURE() << "cannot start " << argv_s[0] << ": " << std::strerror(e);
-      return {};
-    }
+  Result run_program(const std::vector<std::string>& argv) {
+    const Started s = start_program(argv, "program");
+    if (s.pid < 0) return {};
     return collect_run(s.pid, s.out, s.err);
   }
   Result run_mpi(int ranks, const std::vector<std::string>& args) {
