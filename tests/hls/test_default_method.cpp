@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hls/host/host.hpp"
 #include "hls/host/host_run.hpp"
@@ -69,10 +69,15 @@ TEST(DefaultMethod, RtlTopDefaultHasTheVariantUnits) {
   ASSERT_TRUE(f) << "cannot read rtl/nlcwfs_top.sv";
   std::stringstream text;
   text << f.rdbuf();
-  std::smatch m;
-  const std::string src = text.str();
-  ASSERT_TRUE(std::regex_search(src, m, std::regex(R"(parameter\s+bit\s+VariantUnits\s*=\s*1'b([01]))")));
-  EXPECT_EQ(m[1].str(), "1");
+  // A token scan rather than std::regex: GCC 12's <regex> trips
+  // -Werror=maybe-uninitialized in the sanitizer job's -O1 build.
+  std::vector<std::string> tokens;
+  for (std::string t; text >> t;) tokens.push_back(t);
+  std::string value;
+  for (std::size_t i = 0; i + 4 < tokens.size(); ++i)
+    if (tokens[i] == "parameter" && tokens[i + 1] == "bit" && tokens[i + 2] == "VariantUnits" && tokens[i + 3] == "=")
+      value = tokens[i + 4].substr(0, 4);
+  EXPECT_EQ(value, "1'b1") << "rtl/nlcwfs_top.sv: parameter bit VariantUnits = 1'b1 expected";
 }
 
 // The default job on the fixed engine runs the variant kernel (its passes
