@@ -18,6 +18,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "apps/nlcwfs/interrupt.hpp"
 #include "apps/nlcwfs/progress.hpp"
 #include "apps/nlcwfs/worker_pool.hpp"
 #include "model/fft.hpp"
@@ -95,6 +96,10 @@ class MpiSession {
     if (!ended_ && std::uncaught_exceptions() == 0) end();
   }
   void end() {
+    // The ranks end together from here: a rank that exits first (a failure
+    // every rank agreed on) makes mpirun send SIGCONT to the others, which
+    // must then still print and write what they have (interrupt.hpp).
+    end_on_parents_continue(false);
     if (!ended_) MPI_Finalize();
     ended_ = true;
   }
@@ -349,6 +354,10 @@ void route_rank_output() {
 }
 
 void run_study_over_ranks(const StudySteps& steps, int threads) {
+  // mpirun ending the job (SIGTERM to it, or a failed rank) sends SIGCONT a
+  // second before SIGTERM: every rank stops at the first (interrupt.hpp).
+  // A rank blocked in MPI is no matter: the signal thread ends the process.
+  end_on_parents_continue(true);
   MpiSession mpi;
   // A failure every rank agreed on ends MPI on every rank, then is thrown.
   auto stop_if = [&mpi](const Failure& f) {

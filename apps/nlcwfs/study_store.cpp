@@ -66,11 +66,15 @@ StudyStore::StudyStore(StudyStore&& other) noexcept
     : path_(std::move(other.path_)),
       db_(other.db_),
       description_(std::move(other.description_)),
-      mutex_(std::move(other.mutex_)) {
+      mutex_(std::move(other.mutex_)),
+      wal_(other.wal_) {
   other.db_ = nullptr;
 }
 
 StudyStore::~StudyStore() {
+  // Copies the log into the file and removes it, so a store at rest is one
+  // file; if that fails the log stays, and the next open reads it.
+  if (db_ && wal_) sqlite3_exec(db_, "PRAGMA journal_mode = DELETE;", nullptr, nullptr, nullptr);
   if (db_) sqlite3_close(db_);
 }
 
@@ -122,6 +126,15 @@ StudyStore StudyStore::for_run(const std::string& path, const nlohmann::json& de
     if (sqlite3_step(put.get()) != SQLITE_DONE) throw std::runtime_error("store " + single_quoted(path) + ": " + sqlite3_errmsg(s.db_));
   }
   s.exec("COMMIT;");
+  // A commit per point, cheap (docs/usage.md, "The store; resuming"): a WAL
+  // commit with synchronous = NORMAL appends the row to the log without
+  // waiting for the disk; it survives a killed process (the kernel holds the
+  // write), not a power cut, which may drop the last points. The exclusive
+  // locking mode set above keeps the lock in WAL mode too (no shared-memory
+  // index, the lock on the file itself), so a second study is still refused.
+  // Only now: a refused --resume above leaves the store's bytes as they were.
+  s.exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+  s.wal_ = true;
   s.description_ = description;
   return s;
 }

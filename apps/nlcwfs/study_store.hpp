@@ -1,9 +1,11 @@
 // The results store of a study (docs/usage.md, "Resuming a study"): an
 // SQLite file with the study's description and one row per (configuration,
 // screen), each committed as soon as its point is done, so a study killed
-// at any moment keeps every point it finished. One process holds a store at
-// a time (SQLite's exclusive locking mode, taken when the store is opened);
-// within the process the rows are written by one connection under a mutex.
+// at any moment keeps every point it finished (while it runs in SQLite's WAL
+// journal, which a commit appends to without waiting for the disk). One
+// process holds a store at a time (SQLite's exclusive locking mode, taken
+// when the store is opened and kept in WAL mode); within the process the
+// rows are written by one connection under a mutex.
 #pragma once
 
 #include <memory>
@@ -47,6 +49,7 @@ class StudyStore {
   sqlite3* db_ = nullptr;
   nlohmann::json description_;
   std::unique_ptr<std::mutex> mutex_;
+  bool wal_ = false;  // in WAL mode while a study runs; back to a rollback journal at close
 };
 
 // Where a study keeps its store without --store: next to the --out folder,

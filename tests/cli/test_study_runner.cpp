@@ -4,6 +4,7 @@
 // one study's, refuses another study's flags and is exported as it is.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -155,14 +156,21 @@ TEST_F(StudyRunner, ResumeRefusesAnotherStudysFlags) {
   EXPECT_EQ(points_from_store(again.out), 10) << again.out;
 }
 
+// The first study is still running when the second is refused (checked, so
+// a first study that ended first cannot pass for a lock that held).
 TEST_F(StudyRunner, OneStudyPerStore) {
-  const Started first = start(kPlacement + std::vector<std::string>{"--threads", "1", "--store", "shared.sqlite", "--out", "a"}, "a");
+  const std::vector<std::string> longer{"study", "placement", "--dr0", "4", "--screens", "4", "--trials", "299",
+                                        "--oversample", "1", "--max-iter", "5", "--threads", "1"};
+  const Started first = start(longer + std::vector<std::string>{"--store", "shared.sqlite", "--out", "a"}, "a");
   ASSERT_TRUE(wait_until([&] { return fs::exists(path("shared.sqlite")); }, 30.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // past opening the store
   const Result second = run(kPlacement + std::vector<std::string>{"--store", "shared.sqlite", "--out", "b"});
+  siginfo_t info{};
+  const bool first_running = ::waitid(P_PID, id_t(first.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
   ::kill(first.pid, SIGTERM);
   const int rc = wait_for(first);
-  EXPECT_TRUE(rc == 128 + SIGTERM || rc == 0) << rc;
+  ASSERT_TRUE(first_running) << "the first study (exit " << rc << ") ended before the second was refused: lengthen it";
+  EXPECT_EQ(rc, 128 + SIGTERM);
   EXPECT_EQ(second.rc, 1) << second.err;
   EXPECT_TRUE(contains(second.err, "'shared.sqlite' is in use by another study")) << second.err;
   EXPECT_FALSE(fs::exists(path("b")));

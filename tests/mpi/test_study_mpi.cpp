@@ -4,7 +4,7 @@
 // mpirun killed mid-way resumes under mpirun to the same bytes; bad input,
 // found on every rank or on rank 0 alone, fails the run with one message and
 // leaves the folder as it was; with --fft fftw the ranks plan with rank 0's
-// FFTW wisdom. Built only with -DNLCWFS_MPI=ON (label mpi).
+// FFTW wisdom; a SIGTERM to mpirun stops every rank at once. Built only with -DNLCWFS_MPI=ON (label mpi).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -108,6 +108,22 @@ class StudyMpi : public CliFixture {
                                                                                                     : -1;
   }
 
+  // Live processes whose working folder is work/ (the ranks run there).
+  int processes_in_work() const {
+    int n = 0;
+    std::error_code ec;
+    const fs::path work = fs::canonical(work_);
+    for (const auto& e : fs::directory_iterator("/proc", ec)) {
+      const std::string pid = e.path().filename().string();
+      if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      if (fs::read_symlink(e.path() / "cwd", ec) != work || ec) continue;
+      const std::string stat = slurp(e.path() / "stat");
+      const std::size_t paren = stat.rfind(')');
+      if (paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z') ++n;
+    }
+    return n;
+  }
+
   static int count(const std::string& text, const std::string& part) {
     int n = 0;
     for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
@@ -180,49 +196,54 @@ TEST_F(StudyMpi, RanksShareRankZerosFftwPlans) {
   EXPECT_EQ(store_rows("one.sqlite"), store_rows("ranks.sqlite"));
 }
 
-// SIGTERM to mpirun (what a batch system sends when a job's time is up):
+// SIGTERM to mpirun (what a batch system sends when a job's time is up)
+// part way through: OpenMPI's mpirun sends each rank SIGCONT, waits a
+// second, then SIGTERM; the ranks stop at the SIGCONT, so mpirun exits
+// within a small fraction of the study's run time (before, a second after
+// the signal: a study of about that length ran to its end), no rank is left,
 // rank 0 removes its partial folder, the store keeps the points that reached
 // it, and --resume under mpirun computes only the others and ends with the
-// bytes of an uninterrupted run.
-TEST_F(StudyMpi, KilledMpiStudyResumesToTheSameBytes) {
-  // A study with enough points that a signal can land between the first
-  // and the last commit (with the WAL store its 60-point sibling computes
-  // all its points within ~50 ms of a ~0.25 s run, mostly MPI start-up).
-  const std::vector<std::string> study{"study", "placement", "--dr0",      "4", "--screens", "4",  "--trials",
-                                       "59",    "--oversample", "1",     "--max-iter", "5"};
-  const int points = 240;
+// bytes of an uninterrupted run. Times are ratios to the whole study's,
+// measured here, so a loaded machine slows both alike.
+TEST_F(StudyMpi, SigtermToMpirunStopsEveryRankAtOnceAndResumesToTheSameBytes) {
+  const std::vector<std::string> study{"study", "placement", "--dr0",      "4", "--screens", "8",  "--trials",
+                                       "59",    "--oversample", "2",     "--max-iter", "20", "--threads", "1"};
+  const int points = 480;
+  const double stop_fraction = 0.25;
   const auto t0 = std::chrono::steady_clock::now();
-  ok_mpi(2, study + std::vector<std::string>{"--threads", "1", "--out", "whole"});
+  ok_mpi(2, study + std::vector<std::string>{"--out", "whole"});
   const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // Bisection on the delay of the signal: `early` never had a point stored,
-  // `late` had the study finished; the window between them holds the cut.
-  double early = 0.0, late = full_s;
+  // Cut later if no point was stored yet, earlier if the study had ended.
+  double delay = 0.5 * full_s;
   bool midway = false;
-  for (int attempt = 0; attempt < 12 && !midway; ++attempt) {
-    const double delay = 0.5 * (early + late);
+  for (int attempt = 0; attempt < 8 && !midway; ++attempt) {
     fs::remove_all(path("cut"));
     fs::remove(path("cut.sqlite"));
-    fs::remove(path("cut.sqlite-journal"));
-    fs::remove(path("cut.sqlite-wal"));
-    const Started s = start_mpi(2, study + std::vector<std::string>{"--threads", "1", "--out", "cut"}, "cut");
+    const Started s = start_mpi(2, study + std::vector<std::string>{"--out", "cut"}, "cut");
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    const auto signalled = std::chrono::steady_clock::now();
     ::kill(s.pid, SIGTERM);
     const int rc = wait_for(s);
-    const int stored_rc = run({"study", "export", "--store", "cut.sqlite", "--out", "cut-export"}).rc;
-    if (rc == 0 || stored_rc == 0) {  // finished before the signal: cut earlier
-      fs::remove_all(path("cut-export"));
-      late = delay;
+    const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+    if (rc == 0) {
+      delay *= 0.5;
       continue;
     }
+    EXPECT_EQ(processes_in_work(), 0) << "a rank outlived mpirun";
     EXPECT_FALSE(fs::exists(path("cut"))) << "the partial folder must be removed";
-    const Result resumed = ok_mpi(2, study + std::vector<std::string>{"--threads", "1", "--out", "cut", "--resume"});
+    const Result resumed = ok_mpi(2, study + std::vector<std::string>{"--out", "cut", "--resume"});
     const int kept = points_from_store(resumed.out);
-    if (kept <= 0) {  // killed before the first point was stored: cut later
-      early = delay;
+    if (kept <= 0) {
+      delay *= 1.5;
+      continue;
+    }
+    if (kept == points) {  // every point was in: the signal came during the files
+      delay *= 0.5;
       continue;
     }
     midway = true;
-    EXPECT_LT(kept, points) << resumed.out;
+    EXPECT_LT(stop_s, stop_fraction * full_s)
+        << "mpirun exited " << stop_s << " s after the signal; the whole study takes " << full_s << " s";
     expect_same_folders("whole", "cut");
     EXPECT_EQ(store_rows("whole.sqlite"), store_rows("cut.sqlite"));
   }
