@@ -46,13 +46,17 @@ sigset_t handled_signals() {
 // scheduled), in ms of the steady clock.
 std::atomic<bool> continue_ends{false};
 std::atomic<long long> last_tick_ms{0}, last_gap_ms{0};
-constexpr long long kTickMs = 5;
-// A gap longer than this is a stop. A SIGCONT read while the last tick is
-// older, or soon after a gap, is taken as a resume: whichever of the two
-// resumed threads runs first, one of the two shows the stop. A clock thread
-// that was not scheduled for that long looks the same: then the SIGCONT is
-// a resume too, the safe side (mpirun's SIGTERM follows a second later).
-constexpr long long kGapMs = 100, kAfterGapMs = 1000;
+constexpr long long kTickMs = 10;
+// A gap longer than kGapMs is a stop. A SIGCONT read while the last tick is
+// older, or within kAfterGapMs of a gap, is taken as a resume: whichever of
+// the two resumed threads runs first, one of the two shows the stop. A clock
+// thread not scheduled for that long looks the same; then the SIGCONT is a
+// resume too, the safe side (mpirun's SIGTERM follows a second later). On
+// this 2-core machine at load average 11 a 100 ms gap was common enough to
+// miss the SIGCONT (mpirun exited 1.13 s after its signal), hence half a
+// second; a stop shorter than that (kill -STOP, kill -CONT within 0.5 s)
+// would be taken for the job's end.
+constexpr long long kGapMs = 500, kAfterGapMs = 2000;
 
 long long now_ms() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch())

@@ -9,6 +9,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdio>
 #include <regex>
 #include <string>
 #include <thread>
@@ -79,6 +80,8 @@ TEST_F(StudySignals, SigtermAndSigintStopAThreadedStudyAtOnce) {
         continue;
       }
       midway = true;
+      std::printf("%s at %.2f s: stopped %.3f s later, %d of %d points stored; the whole study %.2f s\n",
+                  sig == SIGTERM ? "SIGTERM" : "SIGINT", delay, stop_s, kept, kPoints, full_s);
       EXPECT_LT(stop_s, kStopFraction * full_s)
           << "stopped " << stop_s << " s after the signal; the whole study takes " << full_s << " s";
       for (const char* f : {"study.json", "study.csv", "study_points.csv", "study.png"})

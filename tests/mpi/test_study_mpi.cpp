@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <regex>
 #include <string>
 #include <thread>
@@ -209,7 +210,7 @@ TEST_F(StudyMpi, SigtermToMpirunStopsEveryRankAtOnceAndResumesToTheSameBytes) {
   const std::vector<std::string> study{"study", "placement", "--dr0",      "4", "--screens", "8",  "--trials",
                                        "59",    "--oversample", "2",     "--max-iter", "20", "--threads", "1"};
   const int points = 480;
-  const double stop_fraction = 0.25;
+  const double stop_fraction = 0.15;
   const auto t0 = std::chrono::steady_clock::now();
   ok_mpi(2, study + std::vector<std::string>{"--out", "whole"});
   const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -242,8 +243,15 @@ TEST_F(StudyMpi, SigtermToMpirunStopsEveryRankAtOnceAndResumesToTheSameBytes) {
       continue;
     }
     midway = true;
+    std::printf("SIGTERM to mpirun at %.2f s: it exited %.3f s later, %d of %d points stored; the whole study %.2f s\n",
+                delay, stop_s, kept, points, full_s);
     EXPECT_LT(stop_s, stop_fraction * full_s)
         << "mpirun exited " << stop_s << " s after the signal; the whole study takes " << full_s << " s";
+    // On a loaded machine the whole study is slow enough for the ratio to
+    // pass even when the ranks sit out mpirun's second between SIGCONT and
+    // SIGTERM; this is the check that catches it (measured 0.02-0.2 s at
+    // load averages up to 11, so far from this bound).
+    EXPECT_LT(stop_s, 0.9) << "mpirun exited " << stop_s << " s after the signal: the ranks waited for its SIGTERM";
     expect_same_folders("whole", "cut");
     EXPECT_EQ(store_rows("whole.sqlite"), store_rows("cut.sqlite"));
   }
