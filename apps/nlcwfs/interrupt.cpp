@@ -36,7 +36,7 @@ sigset_t handled_signals() {
   sigaddset(&set, SIGHUP);
   // Blocked, a SIGCONT still resumes a stopped process (the kernel does that
   // when it is sent); it is then only read here, and ignored unless
-  // end_on_parents_continue() was called.
+  // end_on_parents_continue(true) is in force.
   sigaddset(&set, SIGCONT);
   return set;
 }
