@@ -10,6 +10,22 @@
 #include "apps/nlcwfs/config_args.hpp"
 #include "apps/nlcwfs/flag_origin.hpp"
 #include "apps/nlcwfs/interrupt.hpp"
+#ifdef NLCWFS_HAVE_MPI
+#include "apps/nlcwfs/study_mpi.hpp"
+#endif
+
+namespace {
+
+// A failing exit status. Under mpirun a rank other than 0 first lets rank 0
+// print the message and exit (study_mpi.hpp, let_rank_0_speak_first).
+int failing(int rc) {
+#ifdef NLCWFS_HAVE_MPI
+  nlcwfs::app::let_rank_0_speak_first();
+#endif
+  return rc;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   nlcwfs::app::install_interrupt_handling();  // before any other thread exists
@@ -50,18 +66,18 @@ int main(int argc, char** argv) {
     app.parse(args);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    return rc == 0 ? 0 : failing(2);
   } catch (const std::invalid_argument& e) {
     std::cerr << "nlcwfs: error: " << e.what() << "\n";
-    return 2;
+    return failing(2);
   } catch (const std::bad_alloc&) {
     // The estimate (memory_limit.hpp) let the run start, and the system then had less.
     std::cerr << "nlcwfs: failed: out of memory while running; allowed: a smaller grid, fewer planes, or a lower "
                  "--max-memory so the run is refused before it starts\n";
-    return 1;
+    return failing(1);
   } catch (const std::exception& e) {
     std::cerr << "nlcwfs: failed: " << e.what() << "\n";
-    return 1;
+    return failing(1);
   }
   return 0;
 }

@@ -328,6 +328,10 @@ int launched_rank() {
   return -1;
 }
 
+void let_rank_0_speak_first() {
+  if (launched_rank() > 0) std::this_thread::sleep_for(std::chrono::seconds(2));
+}
+
 void route_rank_output() {
   const int rank = launched_rank();
   if (rank < 0) return;

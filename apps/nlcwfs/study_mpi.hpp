@@ -26,6 +26,15 @@ int launched_rank();
 // not drawn: docs/usage.md, "Progress"). A no-op outside a launcher.
 void route_rank_output();
 
+// Before a failing exit on a rank other than 0 (main.cpp): wait 2 s. Every
+// rank fails alike (bad input, or a failure the ranks agreed on), but only
+// rank 0 prints it, and mpirun ends the whole job as soon as any rank exits
+// non-zero: a rank 1 that exits first can get rank 0 killed before it has
+// printed (seen once in about 15 runs of the mpi tests). Rank 0 exiting
+// first ends the job with its own status and message; mpirun then stops the
+// waiting rank. A no-op on rank 0 and outside a launcher.
+void let_rank_0_speak_first();
+
 // The study on every rank of MPI_COMM_WORLD, `threads` workers each. Starts
 // and ends MPI. Throws, on every rank, the lowest failing rank's error.
 void run_study_over_ranks(const StudySteps& steps, int threads);
