@@ -47,7 +47,7 @@ struct Options {
   std::uint64_t seed = 501;
   FftBackend fft = FftBackend::fftw;
   Unwrapper unwrapper = Unwrapper::branch_cuts;
-  int cut_max = kDefaultMaxCutLength;
+  int cut_max = 0;  // 0: the phase-following cuts (the default); L >= 1: the length rule, up to L
   bool verbose = false;
   std::vector<std::string> methods;
 };

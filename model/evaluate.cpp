@@ -10,8 +10,13 @@ namespace nlcwfs {
 Image unwrap_reconstruction(const SensorSetup& setup, const Image& wrapped_phase, Unwrapper unwrapper,
                             int max_cut_length) {
   const Mask pupil = circular_mask(setup.grid, setup.diameter);
-  return unwrapper == Unwrapper::branch_cuts ? unwrap_cuts(wrapped_phase, pupil, 1e-3, nullptr, max_cut_length)
-                                             : unwrap_weighted(wrapped_phase, pupil);
+  if (unwrapper == Unwrapper::least_squares) return unwrap_weighted(wrapped_phase, pupil);
+  CutOptions cuts;
+  if (max_cut_length > 0) {
+    cuts.cost = CutCost::length;
+    cuts.max_length = max_cut_length;
+  }
+  return unwrap_cuts(wrapped_phase, pupil, cuts);
 }
 
 Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth,

@@ -30,12 +30,14 @@ enum class Unwrapper { least_squares, branch_cuts };
 
 // The unwrapped phase of a reconstruction as score_reconstruction makes it
 // (zero mean over the pupil, 0 outside), for a caller without the truth.
-// max_cut_length applies to branch_cuts only (model/unwrap_cuts.hpp).
+// max_cut_length applies to branch_cuts only (model/unwrap_cuts.hpp): 0, the
+// default, prices cuts by the phase (CutCost::phase); L >= 1 by their length,
+// cutting up to L loops (CutCost::length, the rule before).
 Image unwrap_reconstruction(const SensorSetup& setup, const Image& wrapped_phase,
-                            Unwrapper unwrapper = Unwrapper::branch_cuts, int max_cut_length = kDefaultMaxCutLength);
+                            Unwrapper unwrapper = Unwrapper::branch_cuts, int max_cut_length = 0);
 
 Score score_reconstruction(const SensorSetup& setup, const GsResult& result, const Measurement& truth,
                            Unwrapper unwrapper = Unwrapper::branch_cuts,
-                           int max_cut_length = kDefaultMaxCutLength);
+                           int max_cut_length = 0);
 
 }  // namespace nlcwfs

@@ -12,9 +12,13 @@
 #include <cmath>
 #include <cstdlib>  // std::labs
 #include <deque>
+#include <functional>  // std::greater
+#include <limits>
+#include <queue>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "model/constants.hpp"
@@ -69,43 +73,16 @@ struct Cutter {
   }
 };
 
-}  // namespace
+// One entry per unit of charge.
+struct Res {
+  long r, c;
+  int sign;
+};
 
-Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight, CutStats* stats, int max_length) {
-  if (!(cut_weight > 0.0 && cut_weight <= 1.0))
-    throw std::invalid_argument("unwrap_cuts: cut weight = " + format_g(cut_weight) + ": must be in (0, 1]");
-  if (max_length < 1)
-    throw std::invalid_argument("unwrap_cuts: max length = " + std::to_string(max_length) + ": must be >= 1");
-  if (wrapped.rows() < 1 || wrapped.cols() < 1)
-    throw std::invalid_argument("unwrap_cuts: phase is " + std::to_string(wrapped.rows()) + " x " +
-                                std::to_string(wrapped.cols()) + ": needs at least 1 x 1");
-  if (mask.rows() != wrapped.rows() || mask.cols() != wrapped.cols())
-    throw std::invalid_argument("unwrap_cuts: mask is " + std::to_string(mask.rows()) + " x " +
-                                std::to_string(mask.cols()) + ", phase is " + std::to_string(wrapped.rows()) +
-                                " x " + std::to_string(wrapped.cols()) + ": shapes must match");
-  for (Eigen::Index i = 0; i < wrapped.size(); ++i)
-    if (mask(i) && !std::isfinite(wrapped(i)))
-      throw std::invalid_argument("unwrap_cuts: phase holds NaN or Inf inside the mask");
-  const long R = wrapped.rows(), C = wrapped.cols();
-  Image wx = Image::Zero(R, C), wy = Image::Zero(R, C);
-  for (long r = 0; r < R; ++r)
-    for (long c = 0; c < C; ++c) {
-      if (c + 1 < C && mask(r, c) && mask(r, c + 1)) wx(r, c) = 1.0;
-      if (r + 1 < R && mask(r, c) && mask(r + 1, c)) wy(r, c) = 1.0;
-    }
-  const Eigen::ArrayXXi q = residues(wrapped, mask);
-  const long LR = q.rows(), LC = q.cols();
-
-  // Residues, one entry per unit of charge.
-  struct Res {
-    long r, c;
-    int sign;
-  };
-  std::vector<Res> res;
-  for (long r = 0; r < LR; ++r)
-    for (long c = 0; c < LC; ++c)
-      for (int k = 0; k < std::abs(q(r, c)); ++k) res.push_back({r, c, q(r, c) > 0 ? 1 : -1});
-
+// The length rule: connections priced by the loops they cross (pairs by
+// their Manhattan distance, cut along the row and then the column; the edge
+// by breadth-first search).
+void cut_by_length(const std::vector<Res>& res, const Mask& mask, long LR, long LC, int max_length, Cutter& cut) {
   // Distance of every loop to the nearest loop not inside the mask, on a grid
   // padded by one loop all round (the padding is outside): multi-source BFS,
   // with each loop's step towards the edge.
@@ -160,7 +137,6 @@ Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight, Cut
     return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) < std::get<0>(y) : (!x_edge && y_edge);
   });
   std::vector<bool> done(res.size(), false);
-  Cutter cut{wx, wy, cut_weight};
   for (const auto& [len, a, b] : cand) {
     if (done[std::size_t(a)] || (b >= 0 && done[std::size_t(b)])) continue;
     done[std::size_t(a)] = true;
@@ -189,12 +165,190 @@ Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight, Cut
       }
     }
   }
+}
+
+// The phase-following rule. Crossing the difference d between two pixels
+// costs 1 - |d| / pi: 1 across flat phase, near 0 where |d| is near pi,
+// which is where a step above pi shows (its wrapped difference is near pi
+// with the wrong sign; docs/numerics.md, "Unwrapping"). Connections are
+// the cheapest paths (Dijkstra on the loops: to the edge from every loop
+// outside the mask at once; between two residues through loops inside the
+// mask only), taken greedily, cheapest first, pairs before the edge at
+// equal cost, up to max_cost.
+void cut_by_phase(const std::vector<Res>& res, const Image& wrapped, const Mask& mask, long LR, long LC,
+                  double max_cost, Cutter& cut) {
+  const long PR = LR + 2, PC = LC + 2, R = wrapped.rows(), C = wrapped.cols();
+  auto inside = [&](long i) {  // padded node index
+    const long lr = i / PC - 1, lc = i % PC - 1;
+    if (lr < 0 || lc < 0 || lr >= LR || lc >= LC) return false;
+    return bool(mask(lr, lc) && mask(lr, lc + 1) && mask(lr + 1, lc + 1) && mask(lr + 1, lc));
+  };
+  const int dr4[4] = {0, 0, 1, -1}, dc4[4] = {1, -1, 0, 0};
+  // The price of crossing from node i in direction d (Cutter::cross's edge);
+  // 0 where the edge does not exist (between two loops outside the mask).
+  auto price = [&](long i, int d) {
+    const long r = i / PC - 1, c = i % PC - 1;
+    long ra, ca, rb, cb;
+    if (dc4[d] != 0) {
+      ra = r, rb = r + 1, ca = cb = dc4[d] > 0 ? c + 1 : c;
+    } else {
+      ra = rb = dr4[d] > 0 ? r + 1 : r, ca = c, cb = c + 1;
+    }
+    if (ra < 0 || ca < 0 || rb >= R || cb >= C || !mask(ra, ca) || !mask(rb, cb)) return 0.0;
+    return 1.0 - std::abs(wrap_phase(wrapped(rb, cb) - wrapped(ra, ca))) / kPi;
+  };
+  auto neighbour = [&](long i, int d) -> long {
+    const long r = i / PC + dr4[d], c = i % PC + dc4[d];
+    return r < 0 || c < 0 || r >= PR || c >= PC ? -1 : r * PC + c;
+  };
+  using Item = std::pair<double, long>;
+  const double inf = std::numeric_limits<double>::infinity();
+
+  // Cost to the edge, and each loop's step towards it.
+  std::vector<double> edge(std::size_t(PR * PC), inf);
+  std::vector<int> step(std::size_t(PR * PC), -1);
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (long i = 0; i < PR * PC; ++i)
+    if (!inside(i)) {
+      edge[std::size_t(i)] = 0.0;
+      heap.emplace(0.0, i);
+    }
+  while (!heap.empty()) {
+    const auto [d0, i] = heap.top();
+    heap.pop();
+    if (d0 > edge[std::size_t(i)] || d0 > max_cost) continue;
+    for (int d = 0; d < 4; ++d) {
+      const long j = neighbour(i, d);
+      if (j < 0 || !inside(j)) continue;
+      const double dj = d0 + price(i, d);
+      if (dj < edge[std::size_t(j)]) {
+        edge[std::size_t(j)] = dj;
+        step[std::size_t(j)] = d ^ 1;  // from j back towards i
+        heap.emplace(dj, j);
+      }
+    }
+  }
+
+  // Cheapest paths from one node through loops inside the mask, up to
+  // max_cost; from[] holds each reached node's step back towards the source.
+  std::vector<double> cost(std::size_t(PR * PC), inf);
+  std::vector<int> from(std::size_t(PR * PC), -1);
+  std::vector<long> touched;
+  auto search = [&](long source, auto&& visit) {
+    for (long i : touched) cost[std::size_t(i)] = inf, from[std::size_t(i)] = -1;
+    touched.assign(1, source);
+    cost[std::size_t(source)] = 0.0;
+    heap.emplace(0.0, source);
+    while (!heap.empty()) {
+      const auto [d0, i] = heap.top();
+      heap.pop();
+      if (d0 > cost[std::size_t(i)]) continue;
+      visit(i, d0);
+      for (int d = 0; d < 4; ++d) {
+        const long j = neighbour(i, d);
+        if (j < 0 || !inside(j)) continue;
+        const double dj = d0 + price(i, d);
+        if (dj <= max_cost && dj < cost[std::size_t(j)]) {
+          if (cost[std::size_t(j)] == inf) touched.push_back(j);
+          cost[std::size_t(j)] = dj;
+          from[std::size_t(j)] = d ^ 1;
+          heap.emplace(dj, j);
+        }
+      }
+    }
+  };
+  auto node_of = [&](const Res& x) { return (x.r + 1) * PC + x.c + 1; };
+  std::vector<std::vector<int>> at(std::size_t(PR * PC));
+  for (int a = 0; a < int(res.size()); ++a) at[std::size_t(node_of(res[std::size_t(a)]))].push_back(a);
+
+  // Candidates (cost, a, b), b = -1 for the edge.
+  std::vector<std::tuple<double, int, int>> cand;
+  for (int a = 0; a < int(res.size()); ++a) {
+    const double to_edge = edge[std::size_t(node_of(res[std::size_t(a)]))];
+    if (to_edge <= max_cost) cand.emplace_back(to_edge, a, -1);
+    search(node_of(res[std::size_t(a)]), [&](long i, double d0) {
+      for (int b : at[std::size_t(i)])
+        if (b > a && res[std::size_t(b)].sign != res[std::size_t(a)].sign) cand.emplace_back(d0, a, b);
+    });
+  }
+  std::stable_sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) {
+    const bool x_edge = std::get<2>(x) < 0, y_edge = std::get<2>(y) < 0;
+    return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) < std::get<0>(y) : (!x_edge && y_edge);
+  });
+  std::vector<bool> done(res.size(), false);
+  for (const auto& [price_of, a, b] : cand) {
+    (void)price_of;
+    if (done[std::size_t(a)] || (b >= 0 && done[std::size_t(b)])) continue;
+    done[std::size_t(a)] = true;
+    long i = node_of(res[std::size_t(a)]);
+    if (b >= 0) {
+      done[std::size_t(b)] = true;
+      search(i, [](long, double) {});
+      // From b back to a along the steps search recorded.
+      for (long j = node_of(res[std::size_t(b)]); j != i;) {
+        const int d = from[std::size_t(j)];
+        cut.cross(j / PC - 1, j % PC - 1, dr4[d], dc4[d]);
+        j = neighbour(j, d);
+      }
+    } else {
+      while (inside(i)) {
+        const int d = step[std::size_t(i)];
+        cut.cross(i / PC - 1, i % PC - 1, dr4[d], dc4[d]);
+        i = neighbour(i, d);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Image unwrap_cuts(const Image& wrapped, const Mask& mask, const CutOptions& options, CutStats* stats) {
+  if (!(options.weight > 0.0 && options.weight <= 1.0))
+    throw std::invalid_argument("unwrap_cuts: cut weight = " + format_g(options.weight) + ": must be in (0, 1]");
+  if (options.max_length < 1)
+    throw std::invalid_argument("unwrap_cuts: max length = " + std::to_string(options.max_length) +
+                                ": must be >= 1");
+  if (!(options.max_cost > 0.0 && std::isfinite(options.max_cost)))
+    throw std::invalid_argument("unwrap_cuts: max cost = " + format_g(options.max_cost) + ": must be > 0 and finite");
+  if (wrapped.rows() < 1 || wrapped.cols() < 1)
+    throw std::invalid_argument("unwrap_cuts: phase is " + std::to_string(wrapped.rows()) + " x " +
+                                std::to_string(wrapped.cols()) + ": needs at least 1 x 1");
+  if (mask.rows() != wrapped.rows() || mask.cols() != wrapped.cols())
+    throw std::invalid_argument("unwrap_cuts: mask is " + std::to_string(mask.rows()) + " x " +
+                                std::to_string(mask.cols()) + ", phase is " + std::to_string(wrapped.rows()) +
+                                " x " + std::to_string(wrapped.cols()) + ": shapes must match");
+  for (Eigen::Index i = 0; i < wrapped.size(); ++i)
+    if (mask(i) && !std::isfinite(wrapped(i)))
+      throw std::invalid_argument("unwrap_cuts: phase holds NaN or Inf inside the mask");
+  const long R = wrapped.rows(), C = wrapped.cols();
+  Image wx = Image::Zero(R, C), wy = Image::Zero(R, C);
+  for (long r = 0; r < R; ++r)
+    for (long c = 0; c < C; ++c) {
+      if (c + 1 < C && mask(r, c) && mask(r, c + 1)) wx(r, c) = 1.0;
+      if (r + 1 < R && mask(r, c) && mask(r + 1, c)) wy(r, c) = 1.0;
+    }
+  const Eigen::ArrayXXi q = residues(wrapped, mask);
+  std::vector<Res> res;
+  for (long r = 0; r < q.rows(); ++r)
+    for (long c = 0; c < q.cols(); ++c)
+      for (int k = 0; k < std::abs(q(r, c)); ++k) res.push_back({r, c, q(r, c) > 0 ? 1 : -1});
+  Cutter cut{wx, wy, options.weight};
+  if (options.cost == CutCost::length)
+    cut_by_length(res, mask, q.rows(), q.cols(), options.max_length, cut);
+  else
+    cut_by_phase(res, wrapped, mask, q.rows(), q.cols(), options.max_cost, cut);
 
   CutStats local;
   CutStats& st = stats ? *stats : local;
   st.residues = int(res.size());
   st.cut_edges = cut.cut;
   return unwrap_weighted_edges(wrapped, mask, wx, wy, 1e-12, 500, &st.solve);
+}
+
+Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight, CutStats* stats) {
+  CutOptions o;
+  o.weight = cut_weight;
+  return unwrap_cuts(wrapped, mask, o, stats);
 }
 
 }  // namespace nlcwfs

@@ -47,12 +47,28 @@ struct CutStats {
 // outside the mask.
 Eigen::ArrayXXi residues(const Image& wrapped, const Mask& mask);
 
-// The longest connection cut by default, in loops (see above).
+// How a connection is priced (see the rule above).
+enum class CutCost {
+  length,  // loops crossed; the rule before the phase-following one, kept to compare
+  phase,   // the phase-following cost (default)
+};
+
+// The longest connection the length rule cuts by default, in loops.
 constexpr int kDefaultMaxCutLength = 1;
 
-// Zero mean over the mask, 0 outside (as unwrap_weighted). cut_weight in
-// (0, 1]; max_length >= 1: connections longer than that are not cut.
-Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight = 1e-3, CutStats* stats = nullptr,
-                  int max_length = kDefaultMaxCutLength);
+struct CutOptions {
+  double weight = 1e-3;  // of a cut difference, in (0, 1]
+  CutCost cost = CutCost::phase;
+  // CutCost::length: connections of more loops are not cut; >= 1.
+  int max_length = kDefaultMaxCutLength;
+  // CutCost::phase: connections that cost more are not cut; > 0. The default,
+  // 1, is the price of one crossing of a flat difference.
+  double max_cost = 1.0;
+};
+
+// Zero mean over the mask, 0 outside (as unwrap_weighted).
+Image unwrap_cuts(const Image& wrapped, const Mask& mask, const CutOptions& options, CutStats* stats = nullptr);
+// The default rule with the given cut weight, in (0, 1].
+Image unwrap_cuts(const Image& wrapped, const Mask& mask, double cut_weight = 1e-3, CutStats* stats = nullptr);
 
 }  // namespace nlcwfs

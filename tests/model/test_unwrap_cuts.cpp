@@ -103,12 +103,23 @@ TEST(UnwrapCuts, WithoutResiduesIsPlainLeastSquaresBitForBit) {
   EXPECT_TRUE((unwrap_cuts(w, m) == unwrap_weighted(w, m)).all());
 }
 
+CutOptions length_rule(int max_length) {
+  CutOptions o;
+  o.cost = CutCost::length;
+  o.max_length = max_length;
+  return o;
+}
+
 TEST(UnwrapCuts, AtEqualLengthThePairWinsOverTheEdge) {
   // The cliff with one pixel above the pair taken out of the mask (a dark
   // pixel): the upper residue is then one loop from both its partner and the
   // mask's edge, the lower one two loops from the edge. Cutting the upper one
   // to the edge left the lower one uncut and the 2 pi error spread (the fixed
   // engine's seed 548, docs/results.md "Unwrapping"); the pair must win.
+  // This is the length rule's tie; the phase-following rule (default) prices
+  // the edge across the near-pi difference above the pair (0.05) below the
+  // pair (0.21) and cuts both residues up to the dark pixel, through the
+  // same step: the same phase.
   Mask m = disk();
   m(kRow0 - 2, kCol0 - 1) = false;
   const Image truth = cliff_phase(), w = wrapped_of(truth, m);
@@ -117,26 +128,77 @@ TEST(UnwrapCuts, AtEqualLengthThePairWinsOverTheEdge) {
   ASSERT_NE(q(kRow0 - 1, kCol0 - 1), 0);
   ASSERT_NE(q(kRow0, kCol0 - 1), 0);
   CutStats st;
-  const double cut = max_err_piston_removed(unwrap_cuts(w, m, 1e-3, &st), truth, m);
-  std::printf("max error with cuts %.5f rad (%d residues, %d cut edges)\n", cut, st.residues, st.cut_edges);
+  const double cut = max_err_piston_removed(unwrap_cuts(w, m, length_rule(1), &st), truth, m);
+  std::printf("max error with cuts by length %.5f rad (%d residues, %d cut edges)\n", cut, st.residues,
+              st.cut_edges);
   EXPECT_EQ(st.cut_edges, 1);  // the one edge the pair shares
   EXPECT_LT(cut, 0.01);
+  EXPECT_LT(max_err_piston_removed(unwrap_cuts(w, m), truth, m), 0.01);
 }
 
-TEST(UnwrapCuts, LongPairsAreNotCutByDefault) {
-  // A longer cliff, 4 exp(-((r - r0) / 3)^2) rad, is over pi on three rows:
-  // its pair is 3 loops apart; length 1 leaves it, length 8 cuts it.
-  const Mask m = disk();
+// A cliff that is over pi on three rows, 4 exp(-((r - r1) / 3)^2) rad
+// between columns c1 - 1 and c1 (0 left of it): its residue pair is 3 loops
+// apart, in loop column c1 - 1.
+Image long_cliff_phase(int r1, int c1) {
   Image p(kN, kN);
   for (int r = 0; r < kN; ++r)
-    for (int c = 0; c < kN; ++c) p(r, c) = c >= kCol0 ? 4.0 * std::exp(-std::pow((r - kRow0) / 3.0, 2)) : 0.0;
-  const Image w = wrapped_of(p, m);
+    for (int c = 0; c < kN; ++c) p(r, c) = c >= c1 ? 4.0 * std::exp(-std::pow((r - r1) / 3.0, 2)) : 0.0;
+  return p;
+}
+
+TEST(UnwrapCuts, TheLengthRuleCutsLongPairsOnlyWhenAllowed) {
+  const Mask m = disk();
+  const Image w = wrapped_of(long_cliff_phase(kRow0, kCol0), m);
   CutStats short_cuts, long_cuts;
-  unwrap_cuts(w, m, 1e-3, &short_cuts);
-  unwrap_cuts(w, m, 1e-3, &long_cuts, 8);
-  EXPECT_GT(short_cuts.residues, 0);
+  unwrap_cuts(w, m, length_rule(1), &short_cuts);
+  unwrap_cuts(w, m, length_rule(8), &long_cuts);
+  EXPECT_EQ(short_cuts.residues, 2);
   EXPECT_EQ(short_cuts.cut_edges, 0);
-  EXPECT_GT(long_cuts.cut_edges, 0);
+  EXPECT_EQ(long_cuts.cut_edges, 3);
+}
+
+TEST(UnwrapCuts, ThePhaseFollowingCutJoinsALongPairAcrossItsSteps) {
+  // The three differences over pi wrap to near pi: crossing them costs
+  // (h - pi) / pi each, 0.55 in all, under one flat crossing (1), so the
+  // default rule cuts exactly those three edges and recovers the phase.
+  const Mask m = disk();
+  const Image truth = long_cliff_phase(kRow0, kCol0), w = wrapped_of(truth, m);
+  CutStats st;
+  const double err = max_err_piston_removed(unwrap_cuts(w, m, 1e-3, &st), truth, m);
+  std::printf("long cliff: max error %.5f rad (%d residues, %d cut edges)\n", err, st.residues, st.cut_edges);
+  EXPECT_EQ(st.residues, 2);
+  EXPECT_EQ(st.cut_edges, 3);
+  EXPECT_LT(err, 0.01);
+}
+
+TEST(UnwrapCuts, AtThePupilsEdgeTheLongPairWinsOverTwoShortCutsToTheEdge) {
+  // Seed 6's defect (the next test) made synthetic: the long cliff at the
+  // disk's left edge, between pixel columns 2 and 3, so both residues are 1
+  // loop from the mask's edge and 3 loops from each other. The length rule
+  // cuts each to the edge, whatever its limit (1 < 3), which leaves the
+  // three steps over pi uncut: the pixels between the cuts come out 2 pi
+  // off. Priced by the phase, each edge cut crosses a flat difference (1),
+  // the pair 0.55: the pair is cut.
+  const Mask m = disk();
+  const int r1 = 16, c1 = 3;
+  const Image truth = long_cliff_phase(r1, c1), w = wrapped_of(truth, m);
+  const Eigen::ArrayXXi q = residues(w, m);
+  ASSERT_EQ(q.abs().sum(), 2);
+  ASSERT_NE(q(r1 - 2, c1 - 1), 0);
+  ASSERT_NE(q(r1 + 1, c1 - 1), 0);
+  ASSERT_FALSE(m(r1 - 2, c1 - 2) && m(r1 - 1, c1 - 2));  // the loops left of the residues are outside
+  ASSERT_FALSE(m(r1 + 1, c1 - 2) && m(r1 + 2, c1 - 2));
+  CutStats by_length, by_phase;
+  const double old_err = max_err_piston_removed(unwrap_cuts(w, m, length_rule(3), &by_length), truth, m);
+  const double err = max_err_piston_removed(unwrap_cuts(w, m, 1e-3, &by_phase), truth, m);
+  std::printf("cliff at the edge: max error by length %.3f rad (%d cut edges), by phase %.5f rad (%d cut edges)\n",
+              old_err, by_length.cut_edges, err, by_phase.cut_edges);
+  EXPECT_EQ(by_length.cut_edges, 2);  // one to the edge from each residue
+  EXPECT_GT(old_err, 3.0);            // 2 pi off between them
+  EXPECT_EQ(by_phase.cut_edges, 3);
+  // The three pixels left of the steps hang on the cut edges (weight 1e-3)
+  // more than the middle of the pupil does: 0.02 rad measured.
+  EXPECT_LT(err, 0.05);
 }
 
 TEST(UnwrapCuts, DeterministicBits) {
@@ -207,13 +269,15 @@ TEST(UnwrapCuts, FixesIssue9sFailedScreen) {
   EXPECT_LT(cuts.rms_wfe_nm, 1.0);
 }
 
-TEST(UnwrapCuts, Seed6sTruthHoldsTheResiduePairAtThePupilsEdge) {
+TEST(UnwrapCuts, Seed6UnwrapsWithThePhaseFollowingCuts) {
   // The default configuration's screen seed 6 (the N = 128 cosimulation's
-  // failed unwrap, docs/results.md "Bit-exactness and cycles, cosimulated"):
-  // the truth at the detector's pitch is steeper than pi per pixel at the
-  // pupil's edge, so its own wrapped phase holds the residue pair the
-  // reconstruction holds, each residue one loop from the edge. This pins the
-  // figures that section gives; the unwrapper does not fix the screen.
+  // failed unwrap before the phase-following rule, docs/results.md
+  // "Unwrapping"): the truth at the detector's pitch is steeper than pi per
+  // pixel on three rows at the pupil's edge, so its own wrapped phase holds
+  // the residue pair the reconstruction holds, 3 loops apart and each one
+  // loop from the edge. The length rule cut each to the edge (34.6 nm
+  // against 9.4 nm wrapped); priced by the phase, the pair is cut across
+  // the three steps.
   if (!fft_backend_available(FftBackend::fftw)) GTEST_SKIP() << "the screen was measured with FFTW";
   double r0 = 0;
   const SensorSetup base = bench::issue9_setup("default", r0);
@@ -234,15 +298,18 @@ TEST(UnwrapCuts, Seed6sTruthHoldsTheResiduePairAtThePupilsEdge) {
   GsConfig cfg;
   cfg.fft = FftBackend::fftw;
   const GsResult r = GsReconstructor(s, cfg).run(frames);
-  const Score sc = score_reconstruction(s, r, m);
-  CutStats st;
-  unwrap_cuts(r.phase, pupil, 1e-3, &st);
-  std::printf("seed 6: %d loops, unwrapped %.2f nm, wrapped %.2f nm, %d residues, %d cut edges\n", r.iterations,
-              sc.rms_wfe_nm, sc.rms_wfe_wrapped_nm, st.residues, st.cut_edges);
-  EXPECT_LT(sc.rms_wfe_wrapped_nm, 10.0);  // a good reconstruction modulo 2 pi
   const Eigen::ArrayXXi qr = residues(r.phase, pupil);
   EXPECT_EQ(qr(62, 49), -1);
   EXPECT_EQ(qr(65, 49), 1);
+  const Score sc = score_reconstruction(s, r, m);
+  const Score by_length = score_reconstruction(s, r, m, Unwrapper::branch_cuts, 1);
+  CutStats st;
+  unwrap_cuts(r.phase, pupil, 1e-3, &st);
+  std::printf("seed 6: %d loops, unwrapped %.2f nm (length rule %.2f nm), wrapped %.2f nm, %d residues, %d cut edges\n",
+              r.iterations, sc.rms_wfe_nm, by_length.rms_wfe_nm, sc.rms_wfe_wrapped_nm, st.residues, st.cut_edges);
+  EXPECT_LT(sc.rms_wfe_wrapped_nm, 10.0);  // a good reconstruction modulo 2 pi
+  EXPECT_GT(by_length.rms_wfe_nm, 2.0 + 1.1 * by_length.rms_wfe_wrapped_nm);  // the length rule's failure
+  EXPECT_LE(sc.rms_wfe_nm, 2.0 + 1.1 * sc.rms_wfe_wrapped_nm);
 }
 
 TEST(UnwrapWeightedEdges, UnitWeightsAreUnwrapWeightedAndBadWeightsAreRefused) {
@@ -269,7 +336,7 @@ TEST(UnwrapCuts, RejectsBadInputs) {
   const Image w = wrapped_of(cliff_phase(), m);
   EXPECT_THROW(unwrap_cuts(w, m, 0.0), std::invalid_argument);
   EXPECT_THROW(unwrap_cuts(w, m, 1.5), std::invalid_argument);
-  EXPECT_THROW(unwrap_cuts(w, m, 1e-3, nullptr, 0), std::invalid_argument);
+  EXPECT_THROW(unwrap_cuts(w, m, CutOptions{1e-3, CutCost::length, 0, 1.0}), std::invalid_argument);
   EXPECT_THROW(unwrap_cuts(w, Mask::Constant(kN, kN - 1, true)), std::invalid_argument);
   Image bad = w;
   bad(16, 16) = std::nan("");
