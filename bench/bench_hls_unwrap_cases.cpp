@@ -4,12 +4,14 @@
 // as bench_hls_plane_order --order 3210 --pupamp on --relax 1.2) on both
 // engines once, keeps their wrapped phases in a cache file, then scores each
 // cut rule on the same phases, so a rule can be measured without re-running
-// GS. Per rule and engine: failed unwraps (issue 9's definition: unwrapped
+// GS. --method plain runs the plain loop in the bench order 0123 instead
+// (bench_gs_methods' baseline, whose stagnated screens hold many residues).
+// Per rule and engine: failed unwraps (issue 9's definition: unwrapped
 // residual above 1.1 x wrapped + 2 nm), mean / median unwrapped WFE, and the
 // screens whose unwrapped WFE differs between the rules.
 //
 //   build/bench/bench_hls_unwrap_cases [--config paper|default] [--oversample K]
-//       [--screens S] [--seed SEED] [--cache FILE] [--show I]
+//       [--screens S] [--seed SEED] [--method product|plain] [--cache FILE] [--show I]
 // --cache FILE: read the phases from FILE if it holds this run's (config,
 // K, screens, seed), else run GS and write them there. --show I prints the
 // residues of screen I (0-based) of the double engine, with the wrapped
@@ -42,6 +44,7 @@ struct Options {
   std::uint64_t seed = 501;
   std::string cache;
   int show = -1;
+  bool plain = false;  // --method plain: the plain loop in the bench order 0123
 };
 
 Options parse(int argc, char** argv) {
@@ -56,6 +59,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--seed") o.seed = std::stoull(v);
     else if (a == "--cache") o.cache = v;
     else if (a == "--show") o.show = std::stoi(v);
+    else if (a == "--method" && (v == "product" || v == "plain")) o.plain = v == "plain";
     else throw std::invalid_argument(a + " " + v + ": unknown option");
   }
   if (o.screens < 1) throw std::invalid_argument("screens = " + std::to_string(o.screens) + ": must be >= 1");
@@ -68,7 +72,7 @@ struct Case {
 };
 
 std::string key_of(const Options& o) {
-  return o.config + " " + std::to_string(o.oversample) + " " + std::to_string(o.screens) + " " +
+  return o.config + (o.plain ? " plain " : " ") + std::to_string(o.oversample) + " " + std::to_string(o.screens) + " " +
          std::to_string(o.seed);
 }
 
@@ -93,13 +97,13 @@ bool load(const Options& o, int n, std::vector<Case>& cases) {
 }
 
 std::vector<Case> run_gs(const Options& o, const SensorSetup& s, const std::vector<Measurement>& screens) {
-  GsConfig cfg;  // the product's method: pupil amplitude reset, relax 1.2
+  GsConfig cfg = o.plain ? GsConfig::plain_loop() : GsConfig{};  // product: pupil amplitude reset, relax 1.2
   cfg.fft = FftBackend::fftw;
   const GsReconstructor gs(s, cfg);
   std::vector<Case> cases;
   for (const Measurement& m : screens) {
     std::vector<Image> frames;
-    for (int i = 3; i >= 0; --i) frames.push_back(m.intensities[std::size_t(i)]);
+    for (int i = 0; i < 4; ++i) frames.push_back(m.intensities[std::size_t(o.plain ? i : 3 - i)]);
     Case c;
     c.truth = m.true_phase;
     c.phase[0] = gs.run(frames).phase;
@@ -165,8 +169,9 @@ void show(const Image& w, const Mask& pupil) {
 int run(const Options& o) {
   double r0 = 0;
   const SensorSetup base = bench::issue9_setup(o.config, r0);
-  SensorSetup s = base;  // planes far first: the bench's order 3210
-  for (int i = 0; i < 4; ++i) s.planes[std::size_t(i)] = base.planes[std::size_t(3 - i)];
+  SensorSetup s = base;  // product: planes far first, the bench's order 3210
+  if (!o.plain)
+    for (int i = 0; i < 4; ++i) s.planes[std::size_t(i)] = base.planes[std::size_t(3 - i)];
   std::vector<Case> cases;
   if (o.cache.empty() || !load(o, s.grid.n, cases))
     cases = run_gs(o, s, bench::issue9_screens(base, r0, o.oversample, o.screens, o.seed, FftBackend::fftw));
@@ -205,10 +210,17 @@ int run(const Options& o) {
   for (std::size_t k = 1; k < rs.size(); ++k)
     for (int e = 0; e < 2; ++e)
       for (std::size_t i = 0; i < cases.size(); ++i)
-        if (std::abs(wfe[k][std::size_t(e)][i] - wfe[0][std::size_t(e)][i]) > 0.005)
-          std::fprintf(stderr, "seed %llu %s: %s %.2f nm, %s %.2f nm, wrapped %.2f nm\n",
-                       static_cast<unsigned long long>(o.seed + i), engines[e], rs[0].name.c_str(), wfe[0][std::size_t(e)][i],
-                       rs[k].name.c_str(), wfe[k][std::size_t(e)][i], wrapped[e][i]);
+        if (std::abs(wfe[k][std::size_t(e)][i] - wfe[0][std::size_t(e)][i]) > 0.005) {
+          CutStats a, b;
+          unwrap_cuts(cases[i].phase[e], pupil, rs[0].opt, &a);
+          unwrap_cuts(cases[i].phase[e], pupil, rs[k].opt, &b);
+          std::fprintf(stderr,
+                       "seed %llu %s: %s %.2f nm (%d cut edges), %s %.2f nm (%d cut edges), wrapped %.2f nm, "
+                       "%d residues\n",
+                       static_cast<unsigned long long>(o.seed + i), engines[e], rs[0].name.c_str(),
+                       wfe[0][std::size_t(e)][i], a.cut_edges, rs[k].name.c_str(), wfe[k][std::size_t(e)][i],
+                       b.cut_edges, wrapped[e][i], a.residues);
+        }
   return 0;
 }
 

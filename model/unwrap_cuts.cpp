@@ -170,7 +170,7 @@ void cut_by_length(const std::vector<Res>& res, const Mask& mask, long LR, long 
 // The phase-following rule. Crossing the difference d between two pixels
 // costs 1 - |d| / pi: 1 across flat phase, near 0 where |d| is near pi,
 // which is where a step above pi shows (its wrapped difference is near pi
-// with the wrong sign; docs/numerics.md, "Unwrapping"). Connections are
+// with the wrong sign; docs/results.md, "Unwrapping"). Connections are
 // the cheapest paths (Dijkstra on the loops: to the edge from every loop
 // outside the mask at once; between two residues through loops inside the
 // mask only), taken greedily, cheapest first, pairs before the edge at

@@ -11,23 +11,31 @@
 // edges: an isolated step above pi is then recovered exactly, because the
 // one edge between two adjacent residues is the step itself.
 //
-// Pairing is greedy over all candidate connections, shortest first (a
-// residue to an opposite one: the Manhattan distance between their loops; a
-// residue to the mask's edge: the distance to the nearest loop that is not
-// inside the mask); at equal length, connections between two residues come
-// before those to the edge. Why: a residue one loop from both its opposite
-// and the edge was cut to the edge, which left its opposite uncut and the
-// 2 pi error spread (docs/results.md, "Unwrapping": the fixed engine's seed
-// 548, 20.94 nm against 8.68 nm wrapped). The cut weight is small but not 0,
-// so the problem stays connected even where cuts run from edge to edge.
+// Pairing is greedy over all candidate connections, cheapest first; at
+// equal cost, connections between two residues come before those to the
+// edge. Why: a residue one loop from both its opposite and the edge was cut
+// to the edge, which left its opposite uncut and the 2 pi error spread
+// (docs/results.md, "Unwrapping": the fixed engine's seed 548, 20.94 nm
+// against 8.68 nm wrapped). The cut weight is small but not 0, so the
+// problem stays connected even where cuts run from edge to edge.
 //
-// Only connections up to max_length loops are cut; the default, 1, cuts only
-// adjacent pairs (one steep edge) and residues next to the mask's edge. Why:
-// on the screens (docs/results.md, "Unwrapping") length 1 removes
-// every failed unwrap at K = 1, while longer cuts break reconstructions that
-// stagnated (many residues, 60 to 140 nm wrapped residual): with lengths of
-// 6 and more, 2 to 5 of the 100 default-configuration screens fail. Where no
-// connection is short enough, nothing is cut and the result is
+// The price of a connection (CutCost::phase, the default): crossing the
+// wrapped difference d between two pixels costs 1 - |d| / pi, and a
+// connection is the cheapest path (to another residue through loops inside
+// the mask, or to the nearest loop outside it); connections costing more
+// than max_cost = 1 are not cut. Why: a step above pi shows as a wrapped
+// difference near pi, so its edges are cheap, while one crossing of flat
+// phase costs 1 (as one loop did under the length rule). Priced by length, a
+// pair 3 loops apart along three such steps lost to two 1-loop cuts to the
+// pupil's edge, which left the three pixels beyond the steps 2 pi off
+// (docs/results.md, "Unwrapping": the default configuration's seed 6, 34.61
+// nm against 9.43 nm wrapped); priced by the phase the pair costs less and
+// is cut. CutCost::length, the rule before (a pair costs its Manhattan
+// distance, the edge its distance in loops, up to max_length = 1), is kept
+// to compare: longer length limits broke stagnated reconstructions (many
+// residues, 60 to 140 nm wrapped residual; lengths of 6 and more failed 2 to
+// 5 of the 100 default-configuration screens of the plain loop). Where no
+// connection is cheap enough, nothing is cut and the result is
 // unwrap_weighted's, bit for bit.
 #pragma once
 
