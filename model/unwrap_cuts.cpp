@@ -276,8 +276,8 @@ void cut_by_phase(const std::vector<Res>& res, const Image& wrapped, const Mask&
     return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) < std::get<0>(y) : (!x_edge && y_edge);
   });
   std::vector<bool> done(res.size(), false);
-  for (const auto& [price_of, a, b] : cand) {
-    (void)price_of;
+  for (const auto& c : cand) {
+    const int a = std::get<1>(c), b = std::get<2>(c);
     if (done[std::size_t(a)] || (b >= 0 && done[std::size_t(b)])) continue;
     done[std::size_t(a)] = true;
     long i = node_of(res[std::size_t(a)]);

@@ -337,6 +337,9 @@ TEST(UnwrapCuts, RejectsBadInputs) {
   EXPECT_THROW(unwrap_cuts(w, m, 0.0), std::invalid_argument);
   EXPECT_THROW(unwrap_cuts(w, m, 1.5), std::invalid_argument);
   EXPECT_THROW(unwrap_cuts(w, m, CutOptions{1e-3, CutCost::length, 0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(unwrap_cuts(w, m, CutOptions{1e-3, CutCost::phase, 1, 0.0}), std::invalid_argument);
+  EXPECT_THROW(unwrap_cuts(w, m, CutOptions{1e-3, CutCost::phase, 1, std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(unwrap_cuts(w, m, CutOptions{0.0, CutCost::phase, 1, 1.0}), std::invalid_argument);
   EXPECT_THROW(unwrap_cuts(w, Mask::Constant(kN, kN - 1, true)), std::invalid_argument);
   Image bad = w;
   bad(16, 16) = std::nan("");
