@@ -28,6 +28,8 @@ void GsConfig::validate() const {
   if (!(momentum_adaptive_max >= 0.0 && momentum_adaptive_max <= 10.0))
     throw std::invalid_argument("adaptive momentum max = " + format_g(momentum_adaptive_max) +
                                 ": must be in [0, 10] (0: off)");
+  if (!(stall_ratio >= 0.0 && stall_ratio <= 10.0))
+    throw std::invalid_argument("stall ratio = " + format_g(stall_ratio) + ": must be in [0, 10] (0: off)");
   if (!(heavy_ball > -1.0 && heavy_ball < 1.0))
     throw std::invalid_argument("heavy ball = " + format_g(heavy_ball) + ": must be in (-1, 1)");
 }
@@ -48,6 +50,7 @@ std::string GsConfig::variant_in_use() const {
   if (momentum_adaptive_max != 0.0) return "momentum_adaptive_max";
   if (heavy_ball != 0.0) return "heavy_ball";
   if (change_of_gs_step) return "change_of_gs_step";
+  if (stall_ratio != 0.0) return "stall_ratio";
   return "";
 }
 
@@ -248,6 +251,10 @@ GsResult GsReconstructor::run(const std::vector<Image>& intensities, const Field
     r.iterations = it + 1;
     if (step.change_m < config_.tol) {
       r.converged = true;
+      break;
+    }
+    if (config_.stall_ratio > 0.0 && it > 0 && step.change_m > config_.stall_ratio * r.history[it - 1].change_m) {
+      r.stalled = true;
       break;
     }
   }

@@ -32,6 +32,12 @@ struct GsConfig {
 
   double tol = 1e-9;   // RMS wavefront change between loops that ends the loop, m
   int max_iter = 20;
+  // The stall rule (docs/results.md, "The stopping rule"): > 0 also ends the
+  // loop, from the second loop on, when the change fails to fall by this
+  // factor (change_k > stall_ratio change_{k-1}). 0: off. In [0, 10]. Not in
+  // the kernel or the RTL (docs/architecture.md, section 8, says its cost);
+  // hls::reconstruct_fixed refuses it (variant_in_use()).
+  double stall_ratio = 0.0;
   FftBackend fft = FftBackend::kiss;
 
   // Variants of the loop (issue 9). docs/results.md, "GS loop variants",
@@ -89,7 +95,8 @@ struct GsResult {
   Field field;             // pupil-plane field estimate
   Image phase;             // its phase, rad in (-pi, pi], 0 outside the pupil
   int iterations = 0;
-  bool converged = false;
+  bool converged = false;  // the change fell below tol
+  bool stalled = false;    // the stall rule ended the loop (GsConfig::stall_ratio)
   std::vector<GsStep> history;
   long negative_pixels = 0;  // measured intensities < 0 (read noise) taken as 0 in the amplitude
   double seconds = 0;
