@@ -85,12 +85,15 @@ static void require_length(const char* name, double v, const DesignInput& in) {
   }
 }
 
-Design design_sensor(const DesignInput& in) {
+// The planes before the grid: the paper's C D^2/lambda for Z_far, or with
+// the 2 Z_T bound (design.hpp, the rules).
+static Design placed_planes(const DesignInput& in, bool talbot_bound) {
   in.validate();
   Design d;
   d.r0 = in.diameter / in.d_r0;
   d.z_near = 2.0 * d.r0 * d.r0 / in.wavelength;
   d.z_far = in.c_far * in.diameter * in.diameter / in.wavelength;
+  if (talbot_bound) d.z_far = std::max(d.z_far, 2.0 * d.z_near);
   d.dx = d.r0 / in.px_per_r0;
   d.pupil_px = in.diameter / d.dx;
   require_length("r0", d.r0, in);
@@ -98,16 +101,21 @@ Design design_sensor(const DesignInput& in) {
   require_length("Z_far", d.z_far, in);
   require_length("dx", d.dx, in);
   require_length("pupil px", d.pupil_px, in);
+  return d;
+}
+
+Design paper_rule_design(const DesignInput& in) {
+  Design d = placed_planes(in, false);
+  fit_grid(d, in, d.z_far);
+  return d;
+}
+
+Design design_sensor(const DesignInput& in) {
+  Design d = placed_planes(in, true);
   fit_grid(d, in, d.z_far);
   if (in.px_per_r0 < 4.0) {
     std::ostringstream s;
     s << "px-per-r0 = " << in.px_per_r0 << ": below the 4-5 pixels per r0 at which the paper reaches Strehl ~0.8";
-    d.warnings.push_back(s.str());
-  }
-  if (d.z_near >= d.z_far) {
-    std::ostringstream s;
-    s << "Z_near = " << d.z_near << " m is not inside Z_far = " << d.z_far
-      << " m: D/r0 = " << in.d_r0 << " is too small for the placement rules";
     d.warnings.push_back(s.str());
   }
   if (d.n > 4096) {

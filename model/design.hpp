@@ -1,8 +1,18 @@
 // The design calculator: plane distances, sampling and grid for an nlCWFS.
 //
-// Rules (docs/architecture.md, "Physics", from the paper):
-//   Z_near = Z_T = 2 r0^2 / lambda      (beyond the Talbot distance of period r0)
-//   Z_far  = C D^2 / lambda, C = 0.106
+// Rules (docs/architecture.md, "Physics"; the far-plane bound, docs/results.md,
+// "The design's planes at small D/r0"):
+//   Z_near = Z_T = 2 r0^2 / lambda      (the Talbot distance of period r0)
+//   Z_far  = max(C D^2 / lambda, 2 Z_T), C = 0.106
+// The paper's C D^2/lambda is a lower bound on Z_far. The far planes sense
+// scales coarser than the near planes: the Fresnel scale sqrt(lambda z) is
+// sqrt(2) r0 at Z_T and 2 r0 at 2 Z_T, so Z_far >= 2 Z_T keeps the far planes
+// an octave of Fresnel scale beyond the near ones. It binds only below
+// D/r0 = sqrt(4 / C) = 6.14 (at D/r0 = 4 C D^2/lambda = 49.8 km < Z_T = 58.7
+// km, the inversion it removes); at D/r0 = 8 and above the planes are the
+// paper's. Z_far > Z_near for every input. The detector bounds Z_far from
+// above: the crop and grid below are sized for the chosen Z_far, never the
+// reverse.
 // Distances scale between instruments at equal Fresnel number D^2/(lambda z).
 // Sampling: dx = r0 / px_per_r0 at the detector (1:1 with the pupil).
 // Grid: the far-plane beam, D + 2 lambda Z_far / r0 wide (pupil plus the spread
@@ -46,6 +56,14 @@ struct Design {
 };
 
 Design design_sensor(const DesignInput& in);
+
+// The paper's rule as printed, Z_far = C D^2 / lambda without the 2 Z_T bound,
+// grid and crop sized for that Z_far: the calculator before the bound, whose
+// planes are inverted below D/r0 = 4.35. Not a design: it is kept for the
+// hardware tables' N = 32 configuration at D/r0 = 4 (default_dr4,
+// hls/gen/nlcwfs_gen_tables.cpp), the size the N = 32 RTL tops are built for,
+// where its near plane Z_T = 58.7 km needs exactly N = 32 (docs/architecture.md).
+Design paper_rule_design(const DesignInput& in);
 
 // The largest grid side the calculator gives (2^30): past it N^2 no longer
 // fits the index types, so such a design is refused rather than wrapped.

@@ -25,8 +25,10 @@ void run_design(const DesignOptions& o) {
     std::printf("nlCWFS design  D = %g m, lambda = %g m, D/r0 = %g (r0 = %g m)\n", o.diameter, o.wavelength, o.d_r0, r0);
     std::printf("  Z_near = 2 r0^2/lambda   %12.1f m   Fresnel number %.4g\n", z_near,
                 j["fresnel_near"].get<double>());
-    std::printf("  Z_far  = 0.106 D^2/lambda %11.1f m   Fresnel number %.4g\n", z_far,
-                j["fresnel_far"].get<double>());
+    // Z_far = max(C D^2/lambda, 2 Z_T) (model/design.hpp): name the bound that set it.
+    std::printf("  Z_far  = %-16s%12.1f m   Fresnel number %.4g   (0.106 D^2/lambda = %.1f m, 2 Z_T = %.1f m)\n",
+                j["z_far_rule"] == "2 Z_T" ? "2 Z_T" : "0.106 D^2/lambda", z_far, j["fresnel_far"].get<double>(),
+                j["z_far_paper_m"].get<double>(), j["z_far_talbot_m"].get<double>());
     std::printf("  planes (loop order P1..P4): %g, %g, %g, %g m\n", z_far, -z_far, z_near, -z_near);
     std::printf("  pitch dx = r0/%g          %12.6g m   pupil %.1f px\n", o.px_per_r0, dx, pupil_px);
     std::printf("  far-plane beam            %12.4g m   detector %d px, grid N = %d\n", far_beam_m, detector_px, n);

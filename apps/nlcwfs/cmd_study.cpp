@@ -4,6 +4,7 @@
 //   placement  Monte Carlo of random four-plane sets against the symmetric one
 //   sampling   detector pixels per r0 (the grid follows the design calculator)
 //   zmap       the symmetric four planes over a Z_near x Z_far grid (heat maps)
+//   fiveplane  the symmetric four plus a fifth plane swept over --extra
 //   export     the files of a finished study, from its store alone
 // Every (configuration, screen) point runs on --threads workers (on every
 // rank, under mpirun in an NLCWFS_MPI build) and is committed to the study's
@@ -38,6 +39,7 @@ struct StudyOptions {
   int trials = 200;
   std::string sampling = "2,3,4,5,6,8";
   std::string znear, zfar;  // zmap axes "A:B:K"; empty: the default (log_range.hpp)
+  std::string extra;        // fiveplane: the extra plane's z "A:B:K"; empty: kFiveplaneExtra
   int threads = 1;
   std::string store;  // empty: default_store_path(--out)
   bool resume = false;
@@ -48,7 +50,8 @@ std::vector<StudyConfig> study_configs(const StudyOptions& o) {
   if (o.kind == "placement") return placement_configs(o.sensor, o.trials);
   if (o.kind == "sampling") return sampling_configs(o.sensor, o.sampling);
   if (o.kind == "zmap") return zmap_configs(o.sensor, zmap_axes(o.sensor, o.znear, o.zfar));
-  throw std::invalid_argument("study '" + o.kind + "': allowed: planes, placement, sampling, zmap, export");
+  if (o.kind == "fiveplane") return fiveplane_configs(o.sensor, o.extra);
+  throw std::invalid_argument("study '" + o.kind + "': allowed: planes, placement, sampling, zmap, fiveplane, export");
 }
 
 // What the store is checked against on --resume: every input that changes a
@@ -63,6 +66,7 @@ nlohmann::json describe(const StudyOptions& o, const std::vector<StudyConfig>& c
                         {"L0", s.L0}, {"l0", s.l0}};
   if (o.kind == "placement") inputs["trials"] = o.trials;
   if (o.kind == "sampling") inputs["sampling"] = o.sampling;
+  if (o.kind == "fiveplane") inputs["extra"] = o.extra.empty() ? kFiveplaneExtra : o.extra;
   nlohmann::json list = nlohmann::json::array();
   for (const StudyConfig& c : configs) {
     const SensorSetup setup = c.options.setup();
@@ -71,11 +75,12 @@ nlohmann::json describe(const StudyOptions& o, const std::vector<StudyConfig>& c
   }
   nlohmann::json d{{"store_version", 1}, {"study", o.kind}, {"screens", s.screens}, {"d_r0", s.d_r0},
                    {"inputs", inputs},   {"configurations", list}};
-  if (o.kind == "zmap") {  // the map's axes and the paper's two rules, for study_zmap_report.hpp
+  if (o.kind == "zmap") {  // the map's axes, the paper's two rules and the design's cell, for study_zmap_report.hpp
     const ZmapAxes axes = zmap_axes(s, o.znear, o.zfar);
     const Design design = s.design();
     d["zmap"] = {{"z_near_m", axes.z_near}, {"z_far_m", axes.z_far}, {"talbot_m", design.z_near},
-                 {"far_rule_m", design.z_far}, {"c_far", DesignInput{}.c_far}};
+                 {"far_rule_m", DesignInput{}.c_far * s.diameter * s.diameter / s.wavelength},
+                 {"c_far", DesignInput{}.c_far}, {"design_m", {design.z_near, design.z_far}}};
   }
   return d;
 }
@@ -193,8 +198,8 @@ void run_export(const StudyOptions& o, const CLI::App& c) {
 
 void register_study(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
-  CLI::App* c = app.add_subcommand("study", "The paper's studies: plane number, placement, sampling, Z-map; export a store");
-  c->add_option("kind", o->kind, "planes, placement, sampling, zmap, or export (the files of a stored study)")->required();
+  CLI::App* c = app.add_subcommand("study", "The paper's studies: plane number, placement, sampling, Z-map, five planes; export a store");
+  c->add_option("kind", o->kind, "planes, placement, sampling, zmap, fiveplane, or export (the files of a stored study)")->required();
   o->sensor.screens = 16;  // before the flags, so --help shows it
   add_sensor_flags(c, o->sensor);
   add_output_flags(c, o->out, "Output folder");
@@ -202,6 +207,9 @@ void register_study(CLI::App& app) {
   add_list(c, "--sampling", o->sampling, "sampling: px per r0 values, comma-separated", Bounds::positive());
   add_log_range(c, "--znear", o->znear, "zmap: Z_near values A:B:K, m, log-spaced (default: 6 from Z/4 to 4 Z of the design's)");
   add_log_range(c, "--zfar", o->zfar, "zmap: Z_far values A:B:K, m, log-spaced (default: 6 from Z/4 to 4 Z of the design's)");
+  add_text(c, "--extra", o->extra,
+           std::string("fiveplane: the extra plane's z values A:B:K, m, evenly spaced (default ") + kFiveplaneExtra +
+               "; write --extra=-A:B:K)");
   add_threads_flag(c, o->threads);
   add_text(c, "--store", o->store, "Results store, SQLite (default: <out>.sqlite next to the --out folder)");
   c->add_flag("--resume", o->resume, "Keep the store's finished points and compute only the others");

@@ -34,6 +34,11 @@ nlohmann::json design_report(const DesignOptions& o) {
   j["r0_m"] = d.r0;
   j["z_near_m"] = d.z_near;
   j["z_far_m"] = d.z_far;
+  // Z_far's two lower bounds and the one that set it (model/design.hpp).
+  const double paper = DesignInput{}.c_far * o.diameter * o.diameter / o.wavelength, talbot = 2.0 * d.z_near;
+  j["z_far_paper_m"] = paper;
+  j["z_far_talbot_m"] = talbot;
+  j["z_far_rule"] = talbot > paper ? "2 Z_T" : "C D^2/lambda";
   j["fresnel_near"] = fresnel_number(o.diameter, o.wavelength, d.z_near);
   j["fresnel_far"] = fresnel_number(o.diameter, o.wavelength, d.z_far);
   j["dx_m"] = d.dx;

@@ -69,7 +69,9 @@ Design SensorOptions::design() const {
   Design probe;
   probe.r0 = r0;
   probe.dx = r0 / px_per_r0;
-  const double need = grid_needed(probe, in, 0.106 * diameter * diameter / wavelength);
+  // The design's Z_far, max(C D^2/lambda, 2 Z_T) (model/design.hpp).
+  const double z_far = std::max(in.c_far * diameter * diameter / wavelength, 4.0 * r0 * r0 / wavelength);
+  const double need = grid_needed(probe, in, z_far);
   require(need <= kMaxDesignGrid, optics(*this) + ": the design calculator's grid would be n = " +
                                       number_text(need) + " px; allowed: n <= " + number_text(kMaxDesignGrid) +
                                       " (fewer px per r0 or a smaller D/r0)");

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "apps/nlcwfs/linear_range.hpp"
 #include "apps/nlcwfs/log_range.hpp"
 #include "apps/nlcwfs/study_grid.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
@@ -130,6 +131,30 @@ std::vector<StudyConfig> zmap_configs(const SensorOptions& base, const ZmapAxes&
     }
   if (out.empty())
     throw std::invalid_argument("--znear, --zfar: every cell has Z_near >= Z_far; allowed: axes with some Z_near < Z_far");
+  return out;
+}
+
+std::vector<StudyConfig> fiveplane_configs(const SensorOptions& base, const std::string& extra) {
+  const auto [zn, zf] = near_far(base);
+  const std::vector<double> four{-zn, zn, -zf, zf};
+  const std::string text = extra.empty() ? kFiveplaneExtra : extra;
+  const std::vector<double> zs = parse_linear_range("--extra", text).values();
+  double z_max = zf;
+  for (double z : zs) {
+    if (z == 0.0 || std::find(four.begin(), four.end(), z) != four.end())
+      throw std::invalid_argument("--extra '" + text + "': the extra plane z = " + km_text(z) + " km is " +
+                                  (z == 0.0 ? "the pupil" : "one of the four planes") +
+                                  "; allowed: ranges that miss 0 and +-" + km_text(zn) + ", +-" + km_text(zf) +
+                                  " km (an even K for a range symmetric about 0)");
+    z_max = std::max(z_max, std::fabs(z));
+  }
+  const int detector_px = shared_detector_px(base, z_max);
+  std::vector<StudyConfig> out{{"4: -Zn +Zn -Zf +Zf", four, 0, with_planes(base, four, detector_px)}};
+  for (double z : zs) {
+    std::vector<double> five = four;
+    five.push_back(z);
+    out.push_back({"5: 4 + " + km_text(z) + " km", five, z, with_planes(base, five, detector_px)});
+  }
   return out;
 }
 

@@ -37,6 +37,14 @@ std::vector<StudyConfig> sampling_configs(const SensorOptions& base, const std::
 // every cell of the axes with Z_near < Z_far, Z_near fastest.
 std::vector<StudyConfig> zmap_configs(const SensorOptions& base, const ZmapAxes& axes);
 
+// fiveplane: the symmetric four (-Zn, +Zn, -Zf, +Zf) first, then the four
+// with a fifth plane at each z of `extra` ("A:B:K", linear_range.hpp; default
+// kFiveplaneExtra) last in loop order, all on one detector (the crop for the
+// farthest of Z_far and |z|). An extra plane at 0 (the pupil) or at one of
+// the four is refused.
+std::vector<StudyConfig> fiveplane_configs(const SensorOptions& base, const std::string& extra);
+inline constexpr const char* kFiveplaneExtra = "-250e3:250e3:10";
+
 // z as the --planes flag takes it, every digit kept.
 std::string plane_list(const std::vector<double>& z);
 

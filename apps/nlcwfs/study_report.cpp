@@ -7,6 +7,7 @@
 
 #include "apps/io/atomic_file.hpp"
 #include "apps/io/png_plot.hpp"
+#include "apps/nlcwfs/study_fiveplane_report.hpp"
 #include "apps/nlcwfs/study_zmap_report.hpp"
 #include "apps/nlcwfs/study_text.hpp"
 
@@ -148,6 +149,7 @@ void write_study_files(const OutputFolder& folder, const nlohmann::json& descrip
   write_text_file(folder.file("study_points.csv"), per);
   write_picture(folder, results);
   if (results.contains("zmap")) write_zmap_files(folder, results);
+  if (results["study"] == "fiveplane") write_fiveplane_files(folder, results);
 }
 
 void print_study_table(const nlohmann::json& j, const std::string& target) {

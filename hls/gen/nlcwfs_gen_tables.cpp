@@ -4,8 +4,10 @@
 // for rtl/). Run by CMake at build time (hls/CMakeLists.txt).
 //
 // Configurations: the design calculator's defaults (model/design.hpp) at
-// D/r0 = 8 (N = 128, the default reconstruction) and D/r0 = 4 (N = 32), four
-// symmetric planes, default widths (hls/params.hpp), tol 1 nm, 20 loops. Any
+// D/r0 = 8 (N = 128, the default reconstruction), and D/r0 = 4 at N = 32 with
+// the paper's rule as printed (paper_rule_design: the N = 32 RTL tops' size;
+// the design's own D/r0 = 4 grid is 64), four symmetric planes, default
+// widths (hls/params.hpp), tol 1 nm, 20 loops. Any
 // other setup gets its tables at run time from the same generate_tables().
 // Also the twiddle tables alone for every N from 32 to 512 at 18-bit
 // coefficients (n<N>_c18_twiddle.mem), for RTL builds at any size.
@@ -18,10 +20,10 @@
 
 namespace {
 
-nlcwfs::hls::TableSpec spec_for(double d_r0) {
+nlcwfs::hls::TableSpec spec_for(double d_r0, bool paper_rule) {
   nlcwfs::DesignInput in;
   in.d_r0 = d_r0;
-  const nlcwfs::Design d = nlcwfs::design_sensor(in);
+  const nlcwfs::Design d = paper_rule ? nlcwfs::paper_rule_design(in) : nlcwfs::design_sensor(in);
   nlcwfs::hls::TableSpec t;
   t.setup.grid = nlcwfs::Grid{d.n, d.dx, in.wavelength};
   t.setup.diameter = in.diameter;
@@ -42,9 +44,10 @@ int main(int argc, char** argv) {
     const struct {
       const char* name;
       double d_r0;
-    } configs[] = {{"default_dr8", 8.0}, {"default_dr4", 4.0}};
+      bool paper_rule;
+    } configs[] = {{"default_dr8", 8.0, false}, {"default_dr4", 4.0, true}};
     for (const auto& c : configs) {
-      const nlcwfs::hls::TableWords t = nlcwfs::hls::generate_tables(spec_for(c.d_r0));
+      const nlcwfs::hls::TableWords t = nlcwfs::hls::generate_tables(spec_for(c.d_r0, c.paper_rule));
       nlcwfs::hls::write_cpp_tables(t, dir + "/" + c.name + ".hpp", c.name);
       nlcwfs::hls::write_mem_files(t, dir, c.name);
     }

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   try {
     nlcwfs::DesignInput in;
     in.d_r0 = 4.0;
-    const nlcwfs::Design d = nlcwfs::design_sensor(in);
+    const nlcwfs::Design d = nlcwfs::paper_rule_design(in);  // N = 32, as default_dr4
     nlcwfs::hls::TableSpec t;
     t.setup.grid = nlcwfs::Grid{d.n, d.dx, in.wavelength};
     t.setup.diameter = in.diameter;

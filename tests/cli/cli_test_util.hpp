@@ -39,6 +39,14 @@ inline std::vector<std::string> operator+(std::vector<std::string> a, const std:
   return a;
 }
 
+// The N = 32 hardware configuration (the N = 32 RTL tops, default_dr4): D/r0
+// = 4 with the paper's rule as printed (model/design.hpp, paper_rule_design),
+// planes +-C D^2/lambda then +-Z_T in the design's loop order, crop 30 px.
+// The design calculator's own D/r0 = 4 sensor is N = 64 (docs/architecture.md).
+inline const std::vector<std::string> kN32Dr4{
+    "--dr0", "4", "--n", "32", "--detector", "30",
+    "--planes=49812.030075187962,-49812.030075187962,58740.60150375939,-58740.60150375939"};
+
 // The whole file, as bytes ("" if it cannot be read).
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream is(p, std::ios::binary);

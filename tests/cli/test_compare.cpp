@@ -23,7 +23,8 @@ using namespace nlcwfs::cli_test;
 
 namespace {
 
-const std::vector<std::string> kTiny{"--dr0", "4", "--oversample", "1", "--screens", "2", "--max-iter", "5"};
+// The N = 32 hardware configuration: the kernel tables of default_dr4.
+const std::vector<std::string> kTiny = kN32Dr4 + std::vector<std::string>{"--oversample", "1", "--screens", "2", "--max-iter", "5"};
 
 std::set<std::string> keys(const json& j) {
   std::set<std::string> k;

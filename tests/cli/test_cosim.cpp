@@ -22,7 +22,7 @@ using namespace nlcwfs::cli_test;
 
 namespace {
 
-const std::vector<std::string> kSmall{"--dr0", "4", "--oversample", "1", "--max-iter", "6"};
+const std::vector<std::string> kSmall = kN32Dr4 + std::vector<std::string>{"--oversample", "1", "--max-iter", "6"};
 
 class Cosim : public ScratchFolderTest {
  protected:
@@ -81,8 +81,8 @@ TEST_F(Cosim, StallsKeepTheBits) {
 
 TEST_F(Cosim, TheTraceIsWrittenWhole) {
   // One loop: a waveform of every signal is large and slow to write.
-  const Result r = run_nlcwfs({"cosim", "--json", "--dr0", "4", "--oversample", "1", "--max-iter", "1", "--trace",
-                               "run.fst"},
+  const Result r = run_nlcwfs(std::vector<std::string>{"cosim", "--json"} + kN32Dr4 +
+                                  std::vector<std::string>{"--oversample", "1", "--max-iter", "1", "--trace", "run.fst"},
                               dir_, dir_ / "stdout.txt", dir_ / "stderr.txt");
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["bit_exact"], true);
@@ -92,7 +92,9 @@ TEST_F(Cosim, TheTraceIsWrittenWhole) {
 }
 
 TEST_F(Cosim, RefusesAnNWithoutRtlAndBadStalls) {
-  const Result a = nlcwfs({"cosim", "--n", "64"});
+  // The design calculator's D/r0 = 4 sensor is N = 64 (model/design.hpp): no top.
+  const Result a = run_nlcwfs({"cosim", "--dr0", "4", "--oversample", "1", "--max-iter", "6"}, dir_,
+                              dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_EQ(a.rc, 2);
   EXPECT_TRUE(contains(a.err, "n = 64") && contains(a.err, "32, 128")) << a.err;
   const Result b = nlcwfs({"cosim", "--stall-out", "1.5"});

@@ -20,7 +20,7 @@ using namespace nlcwfs::cli_test;
 
 namespace {
 
-const std::vector<std::string> kSmall{"--dr0", "4", "--oversample", "1", "--max-iter", "6"};
+const std::vector<std::string> kSmall = kN32Dr4 + std::vector<std::string>{"--oversample", "1", "--max-iter", "6"};
 
 class CosimLanes : public ScratchFolderTest {
  protected:

@@ -23,11 +23,13 @@ struct Case {
   double r0 = 0;
 };
 
-// The design calculator's sensor at D/r0 (4 px per r0, symmetric four planes).
+// The paper's rule (model/design.hpp, paper_rule_design) at D/r0, 4 px per r0,
+// symmetric four planes: the design's sensor at D/r0 >= 6.14, and at D/r0 = 4
+// the N = 32 hardware configuration these tests and the N = 32 RTL tops share.
 inline SensorSetup design_setup(double d_r0, double* r0 = nullptr) {
   DesignInput in;
   in.d_r0 = d_r0;
-  const Design d = design_sensor(in);
+  const Design d = paper_rule_design(in);
   if (r0) *r0 = d.r0;
   return sensor_from_design(d, in);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "model/design.hpp"
 
@@ -29,6 +30,89 @@ TEST(Design, DefaultTelescope) {
   EXPECT_EQ(p[2], d.z_near);
   EXPECT_EQ(p[3], -d.z_near);
   EXPECT_TRUE(d.warnings.empty());
+}
+
+// Z_far = max(C D^2/lambda, 2 Z_T) (model/design.hpp): the far planes beyond
+// the near ones for every D/r0 the studies cover, and the grid and crop hold
+// the far-plane beam and its unaliased transfer function.
+TEST(Design, FarPlanesBeyondNearFromDr0Two) {
+  for (double dr0 = 2.0; dr0 <= 64.0; dr0 += 0.125) {
+    DesignInput in;
+    in.d_r0 = dr0;
+    const Design d = design_sensor(in);
+    EXPECT_LT(d.z_near, d.z_far) << "D/r0 = " << dr0;
+    EXPECT_GE(d.z_far, 0.106 * 0.25 / 532e-9 * (1 - 1e-15)) << "D/r0 = " << dr0;  // the paper's lower bound
+    EXPECT_GE(d.z_far, 2.0 * d.z_near) << "D/r0 = " << dr0;
+    EXPECT_LE(grid_minimum(d, in, d.z_far), d.n) << "D/r0 = " << dr0;
+    EXPECT_GE(d.detector_px * d.dx, d.far_beam_m) << "D/r0 = " << dr0;
+    EXPECT_LE(d.detector_px, d.n) << "D/r0 = " << dr0;
+  }
+}
+
+// D/r0 = 4 by hand: r0 = 0.125 m, Z_T = 2 r0^2/lambda = 58 740.6 m above
+// C D^2/lambda = 49 812.0 m, so Z_far = 2 Z_T = 117 481.2 m; dx = r0/4.
+TEST(Design, Dr0FourFarPlaneIsTwiceTalbot) {
+  DesignInput in;
+  in.d_r0 = 4;
+  const Design d = design_sensor(in);
+  EXPECT_DOUBLE_EQ(d.r0, 0.125);
+  EXPECT_DOUBLE_EQ(d.z_near, 2 * 0.125 * 0.125 / 532e-9);
+  EXPECT_DOUBLE_EQ(d.z_far, 4 * 0.125 * 0.125 / 532e-9);
+  EXPECT_NEAR(d.z_far, 117481.203, 1e-3);
+  EXPECT_DOUBLE_EQ(d.dx, 0.03125);
+  EXPECT_DOUBLE_EQ(d.pupil_px, 16.0);
+  // Far beam 0.5 + 2 lambda (4 r0^2/lambda) / r0 = D + 8 r0 = 1.5 m = 48 px;
+  // the transfer function needs lambda Z_far / dx^2 = 4 (r0/dx)^2 = 64 px.
+  EXPECT_DOUBLE_EQ(d.far_beam_m, 1.5);
+  EXPECT_EQ(d.detector_px, 48);
+  EXPECT_EQ(d.n, 64);
+  const auto p = d.planes();
+  EXPECT_EQ(p, (std::vector<double>{d.z_far, -d.z_far, d.z_near, -d.z_near}));
+}
+
+// D/r0 = 2: Z_far = 2 Z_T = 469 925 m = D^2/lambda; beam D + 8 r0 = 2.5 m = 40 px, N = 64.
+TEST(Design, Dr0Two) {
+  DesignInput in;
+  in.d_r0 = 2;
+  const Design d = design_sensor(in);
+  EXPECT_DOUBLE_EQ(d.z_far, 4 * 0.25 * 0.25 / 532e-9);
+  EXPECT_EQ(d.detector_px, 40);
+  EXPECT_EQ(d.n, 64);
+}
+
+// The 2 Z_T bound binds below D/r0 = sqrt(4 / C) = 6.14 only; from there the
+// design is the paper's rule, D/r0 = 8 (the default configuration) included.
+TEST(Design, PaperRuleFromDr0SixPointTwo) {
+  for (double dr0 : {6.2, 8.0, 16.0, 32.0, 64.0}) {
+    DesignInput in;
+    in.d_r0 = dr0;
+    const Design d = design_sensor(in), p = paper_rule_design(in);
+    EXPECT_EQ(d.z_far, 0.106 * 0.5 * 0.5 / 532e-9) << dr0;
+    EXPECT_EQ(d.z_far, p.z_far) << dr0;
+    EXPECT_EQ(d.z_near, p.z_near) << dr0;
+    EXPECT_EQ(d.n, p.n) << dr0;
+    EXPECT_EQ(d.detector_px, p.detector_px) << dr0;
+    EXPECT_EQ(d.far_beam_m, p.far_beam_m) << dr0;
+  }
+  DesignInput in;
+  in.d_r0 = 6.1;
+  EXPECT_EQ(design_sensor(in).z_far, 2 * design_sensor(in).z_near);
+}
+
+// The N = 32 hardware configuration (hls/gen/nlcwfs_gen_tables.cpp,
+// default_dr4): the calculator before the bound, its inverted planes kept.
+TEST(Design, PaperRuleAtDr0FourIsTheN32Configuration) {
+  DesignInput in;
+  in.d_r0 = 4;
+  const Design p = paper_rule_design(in);
+  EXPECT_EQ(p.z_far, 0.106 * 0.5 * 0.5 / 532e-9);
+  EXPECT_DOUBLE_EQ(p.z_near, 2 * 0.125 * 0.125 / 532e-9);
+  EXPECT_GT(p.z_near, p.z_far);
+  // Far beam 0.5 + 2 * 532e-9 * 49812 / 0.125 = 0.924 m = 29.6 px -> 30;
+  // aliasing at Z_near = 58.7 km needs exactly 32.
+  EXPECT_EQ(p.detector_px, 30);
+  EXPECT_EQ(p.n, 32);
+  EXPECT_LE(grid_minimum(p, in, p.z_near), p.n);
 }
 
 TEST(Design, FresnelScaling) {
