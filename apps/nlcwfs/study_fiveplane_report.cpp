@@ -22,8 +22,8 @@ void picture(const std::string& path, const nlohmann::json& results, const char*
   four.x = {five.x.front(), five.x.size() > 1 ? five.x.back() : five.x.front() + 1.0};
   four.y = {ref, ref};
   io::line_plot(path, {five, four},
-                {what + " against the fifth plane (D/r0 = " + std::to_string(int(results["d_r0"].get<double>())) +
-                     ", " + std::to_string(results["screens"].get<int>()) + " screens)",
+                {what + ", five planes (D/r0 = " + std::to_string(int(results["d_r0"].get<double>())) + ", " +
+                     std::to_string(results["screens"].get<int>()) + " screens)",
                  "extra plane z (km)", ylabel, ""});
 }
 
