@@ -107,9 +107,12 @@ TEST_F(Compare, BadWidthsAndEngineExit2) {
       {{"reconstruct", "--relax", "0"}, {"--relax", "> 0"}},
   };
   for (const Case& c : cases) {
-    std::vector<std::string> args = c.args;
+    // kTiny before the case's flags, so that a case's --n overrides its --n 32.
+    std::vector<std::string> args{c.args.front()};
+    args.insert(args.end(), kTiny.begin(), kTiny.end());
+    args.insert(args.end(), c.args.begin() + 1, c.args.end());
     args.insert(args.end(), {"--out", "bad"});
-    const Result r = nlcwfs(args, kTiny);
+    const Result r = nlcwfs(args, {});
     std::string cmd;
     for (const auto& a : args) cmd += a + " ";
     EXPECT_EQ(r.rc, 2) << cmd << "\n" << r.err;
