@@ -104,10 +104,13 @@ def test_arrays_of_the_wrong_shape_are_refused():
 
 
 def test_sensor_warns_like_the_command(cli, tmp_path):
-    rc, _, err = cli("simulate", *flags_of(SMALL), "--out", str(tmp_path / "sim"))
+    # 3 px per r0 warns (below the paper's 4-5); the design's planes no longer
+    # do at D/r0 = 4 (Z_far >= 2 Z_T, model/design.hpp).
+    coarse = dict(SMALL, px_per_r0=3)
+    rc, _, err = cli("simulate", *flags_of(coarse), "--out", str(tmp_path / "sim"))
     assert rc == 0, err
     expected = [line[len("nlcwfs: warning: "):] for line in err.splitlines() if line.startswith("nlcwfs: warning: ")]
     assert expected, err
     with pytest.warns(UserWarning) as caught:
-        nlcwfs.Sensor(**SMALL)
+        nlcwfs.Sensor(**coarse)
     assert [str(w.message) for w in caught] == expected
