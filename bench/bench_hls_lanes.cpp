@@ -6,7 +6,13 @@
 // figure comes from the cycle model (hls/cycles.hpp), which tests/hls
 // asserts equal to the C model's counted clocks at every L. A mean over
 // frames of a clock count linear in the loops is the count at the mean loops.
+// A third table is the case for the 1.03 target (docs/architecture.md,
+// section 8): from the cycle model's S = N^2 / L and d = pass - S, what a
+// loop would be with one barrier a plane (the row/column order alternated)
+// and with two frames interleaved in the engine; schedules derived from the
+// model's figures, not built.
 //   bench_hls_lanes [loops_plain_default loops_plain_paper loops_variant_default loops_variant_paper]
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -48,6 +54,52 @@ void table(const char* title, const Row (&rows)[3]) {
   print_lane<typename Base::template WithLanes<16>>(rows);
 }
 
+// One pass of S samples a lane and fill-and-flush depth d; a loop of
+// 2 (P + 1) passes against the bound 2 (P + 1) S:
+//   as built     every pass a barrier:        2 (P + 1) (S + d)
+//   alternated   P + 1 barriers (row, column, column, row, ...):
+//                                             2 (P + 1) S + (P + 1) d
+//   interleaved  frames A and B take turns, B's pass streams in while A's
+//                flushes: A's next pass waits for its own barrier (S + d)
+//                and for B's samples (2 S), so a pass of each every
+//                max(2 S, S + d) clocks; per frame a loop of
+//                2 (P + 1) max(2 S, S + d), two frames in flight (both
+//                taken to need the same loops, the loads and unloads hidden).
+template <class P>
+void print_target(double loops) {
+  const CycleModel m = CycleModel::of<P>(4);
+  const std::int64_t s = m.samples(), d = m.pass() - s, passes = 2 * (m.planes + 1);
+  const double bound = m.bound();
+  const double alternated = double(passes * s + (passes / 2) * d);
+  const double pair = double(2 * s > s + d ? 2 * s : s + d);  // clocks of one pass of A and one of B
+  const double interleaved_loop = double(passes) * pair;      // one frame's loop, the other's in between
+  const double one_latency = double(m.latency(0)) + loops * double(m.iteration());
+  const double two_latency = double(m.latency(0)) + loops * interleaved_loop;
+  // Frames a second: one frame's time as built; two frames' per interleaved frame time.
+  const double one_rate = CycleModel::kClockHz / (double(m.frame(0)) + loops * double(m.iteration()));
+  const double two_rate = 2.0 * CycleModel::kClockHz / (double(m.frame(0)) + loops * interleaved_loop);
+  std::printf("| %d | %lld | %lld | %.1f | %.4f | %.1f | %.4f | %.4f | %.0f | %.1f | %.1f | %.0f | %.0f |\n",
+              P::kLanes, static_cast<long long>(s), static_cast<long long>(d), 0.03 * double(s), m.ratio_to_bound(),
+              0.06 * double(s), alternated / bound, interleaved_loop / 2.0 / bound, interleaved_loop,
+              1e6 * one_latency / CycleModel::kClockHz, 1e6 * two_latency / CycleModel::kClockHz, one_rate, two_rate);
+}
+
+template <class Base>
+void target_table(double loops) {
+  std::printf("\nThe 1.03 target (DefaultParams<128>, P 4): d allowed = 0.03 S with a barrier every pass, "
+              "0.06 S with one a plane; latency at %.2f loops\n\n",
+              loops);
+  std::printf("| L | S = N^2/L | d | d allowed | ratio as built | d allowed, alternated | ratio alternated | "
+              "ratio two frames interleaved (throughput) | loop clocks of a frame, interleaved | "
+              "latency as built (us) | latency interleaved (us) | frames/s as built | frames/s interleaved |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  print_target<typename Base::template WithLanes<1>>(loops);
+  print_target<typename Base::template WithLanes<2>>(loops);
+  print_target<typename Base::template WithLanes<4>>(loops);
+  print_target<typename Base::template WithLanes<8>>(loops);
+  print_target<typename Base::template WithLanes<16>>(loops);
+}
+
 double arg(int argc, char** argv, int i, double fallback) {
   if (argc <= i) return fallback;
   char* end = nullptr;
@@ -80,5 +132,6 @@ int main(int argc, char** argv) {
   table<nlcwfs::hls::DefaultParams<128>>("Plain kernel (DefaultParams<128>), GS order 0123:", plain);
   table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), 3210,pupamp,relax=1.3:",
                                          variant);
+  target_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
   return 0;
 }
