@@ -77,19 +77,29 @@ module nlcwfs_load #(
   assign short_o       = accept && s_tlast_i && !last_of_plane;
   assign long_o        = accept && !s_tlast_i && last_of_plane;
 
-  // Row and first column of the beat; word k is at column x0 + k.
-  logic [Log2N-1:0] y, x0;
-  assign y  = beat_q[GW-1-:Log2N];
-  assign x0 = Log2N'(32'(beat_q[GW-Log2N-1:0]) << Log2L);
+  // The row of the beat and word k's column (rtl/nlcwfs_beat_pixels.sv);
+  // the previous-phase memory is cleared at those pixels.
+  logic [Log2N-1:0]       y;
+  logic [Lanes*Log2N-1:0] cols;
+  nlcwfs_beat_pixels #(
+    .Log2N(Log2N),
+    .Lanes(Lanes)
+  ) u_pixels (
+    .beat_i(beat_q),
+    .row_o (y),
+    .rows_o(phase_wrow_o),
+    .cols_o(cols)
+  );
+  assign phase_wcol_o = cols;
 
   // Plane 1 inside the detector window [crop_lo, crop_hi)^2, word by word.
   logic [35:0]      beat_sum;
   logic [Log2N-1:0] x;
   always_comb begin
     beat_sum = '0;
-    x        = x0;
+    x        = cols[0+:Log2N];
     for (int unsigned k = 0; k < Lanes; k++) begin
-      x = x0 + Log2N'(k);
+      x = cols[k*Log2N+:Log2N];
       if ({1'b0, y} >= crop_lo_i && {1'b0, y} < crop_hi_i && {1'b0, x} >= crop_lo_i && {1'b0, x} < crop_hi_i)
         beat_sum = beat_sum + 36'(s_tdata_i[16*k+:16]);
     end
@@ -154,16 +164,17 @@ module nlcwfs_load #(
     .q_o  (root_addr)
   );
 
-  // Lane k's (row, column) of a beat (row-major words).
-  logic [Log2N-1:0] ay, ax0;
-  assign ay  = root_addr[GW-1-:Log2N];
-  assign ax0 = Log2N'(32'(root_addr[GW-Log2N-1:0]) << Log2L);
-  for (genvar k = 0; k < Lanes; k++) begin : g_addr
-    assign amp_wrow_o[k*Log2N+:Log2N]   = ay;
-    assign amp_wcol_o[k*Log2N+:Log2N]   = ax0 + Log2N'(k);
-    assign phase_wrow_o[k*Log2N+:Log2N] = y;
-    assign phase_wcol_o[k*Log2N+:Log2N] = x0 + Log2N'(k);
-  end
+  // Lane k's (row, column) of the beat whose roots come out now.
+  logic [Log2N-1:0] root_row_unused;
+  nlcwfs_beat_pixels #(
+    .Log2N(Log2N),
+    .Lanes(Lanes)
+  ) u_root_pixels (
+    .beat_i(root_addr[GW-1:0]),
+    .row_o (root_row_unused),
+    .rows_o(amp_wrow_o),
+    .cols_o(amp_wcol_o)
+  );
   assign amp_wplane_o = root_addr[AW-1-:PW];
 
   always_comb begin

@@ -40,13 +40,16 @@ module nlcwfs_unload #(
   assign m_tlast_o = sent_q == (PW + 1)'((1 << PW) - 1);
   assign done_o    = take && m_tlast_o;
 
-  logic [Log2N-1:0] y, x0;
-  assign y  = issued_q[PW-1-:Log2N];
-  assign x0 = Log2N'(32'(issued_q[PW-Log2N-1:0]) << Log2L);
-  for (genvar k = 0; k < Lanes; k++) begin : g_addr
-    assign rrow_o[k*Log2N+:Log2N] = y;
-    assign rcol_o[k*Log2N+:Log2N] = x0 + Log2N'(k);
-  end
+  logic [Log2N-1:0] row_unused;
+  nlcwfs_beat_pixels #(
+    .Log2N(Log2N),
+    .Lanes(Lanes)
+  ) u_pixels (
+    .beat_i(issued_q[PW-1:0]),
+    .row_o (row_unused),
+    .rows_o(rrow_o),
+    .cols_o(rcol_o)
+  );
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
