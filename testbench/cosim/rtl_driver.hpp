@@ -9,7 +9,9 @@
 //   4. raise the clock: the registers take their next values.
 // The register map is rtl/nlcwfs_regs.sv's. Lanes: the top's Lanes, the
 // words per AXI4-Stream beat (word k in tdata bits [16k +: 16]; TLAST of a
-// beat is that of its last word).
+// beat is that of its last word), packed by tdata_words.hpp into the port's
+// integer (L <= 4) or VlWide (L = 8, 16). run_frames: the frames of a
+// wrapper (rtl_n*.cpp) through one driver.
 #pragma once
 
 #include <cstdint>
@@ -17,11 +19,11 @@
 #include <random>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "cosim.hpp"
 #include "hls/params.hpp"
+#include "tdata_words.hpp"
 #include "verilated.h"
 #include "verilated_fst_c.h"
 
@@ -39,7 +41,8 @@ constexpr std::uint8_t kCtrl = 0x00, kPlanes = 0x01, kMaxIter = 0x02, kCropLo = 
 
 template <class V, int Lanes = 1>
 class RtlDriver {
-  static_assert(Lanes == 1 || Lanes == 2 || Lanes == 4, "RtlDriver: up to 4 lanes (64-bit tdata ports)");
+  static_assert(Lanes == 1 || Lanes == 2 || Lanes == 4 || Lanes == 8 || Lanes == 16,
+                "RtlDriver: 1, 2, 4, 8 or 16 lanes (the top's Lanes)");
 
  public:
   explicit RtlDriver(const RtlOptions& opt) : opt_(opt), rng_(opt.seed) {
@@ -85,7 +88,10 @@ class RtlDriver {
       // 1. inputs
       const bool offer = next_word < frame.words.size() && !(opt_.stall_in > 0 && gap_in(rng_));
       model_->s_axis_tvalid_i = offer;
-      model_->s_axis_tdata_i = offer ? beat(frame, next_word) : TData(0);
+      if (offer)
+        set_beat(model_->s_axis_tdata_i, frame, next_word);
+      else
+        clear_tdata(model_->s_axis_tdata_i);
       model_->s_axis_tlast_i = offer ? is_last(frame, last_of_beat(frame, next_word), n) : 0;
       model_->m_axis_tready_i = !(opt_.stall_out > 0 && gap_out(rng_));
       model_->start_i = frame.start_while_busy && cycles == 1000;
@@ -99,9 +105,8 @@ class RtlDriver {
         r.words_taken += Lanes;
       }
       if (model_->m_axis_tvalid_o && model_->m_axis_tready_i) {
-        const std::uint64_t d = static_cast<std::uint64_t>(model_->m_axis_tdata_o);
         for (int k = 0; k < Lanes; ++k) {
-          r.phase.push_back(static_cast<std::uint16_t>(d >> (16 * k)));
+          r.phase.push_back(tdata_word(model_->m_axis_tdata_o, k));
           r.phase_last.push_back(k == Lanes - 1 && model_->m_axis_tlast_o != 0);
         }
       }
@@ -129,13 +134,12 @@ class RtlDriver {
   }
 
  private:
-  using TData = std::remove_reference_t<decltype(std::declval<V&>().s_axis_tdata_i)>;
   // The beat from word i: Lanes words, zeros past the frame's end.
-  static TData beat(const RtlFrame& f, std::size_t i) {
-    std::uint64_t b = 0;
+  template <class T>
+  static void set_beat(T& d, const RtlFrame& f, std::size_t i) {
+    clear_tdata(d);
     for (int k = 0; k < Lanes; ++k)
-      if (i + k < f.words.size()) b |= std::uint64_t(f.words[i + k]) << (16 * k);
-    return static_cast<TData>(b);
+      if (i + k < f.words.size()) set_tdata_word(d, k, f.words[i + k]);
   }
   static std::size_t last_of_beat(const RtlFrame& f, std::size_t i) {
     const std::size_t j = i + Lanes - 1;
@@ -157,7 +161,7 @@ class RtlDriver {
 
   void idle_inputs() {
     model_->s_axis_tvalid_i = 0;
-    model_->s_axis_tdata_i = 0;
+    clear_tdata(model_->s_axis_tdata_i);
     model_->s_axis_tlast_i = 0;
     model_->m_axis_tready_i = 1;
     model_->reg_we_i = 0;
@@ -242,6 +246,16 @@ class RtlDriver {
   std::unique_ptr<V> model_;
   std::unique_ptr<VerilatedFstC> fst_;
 };
+
+// The frames one after the other through one driver of model V at Lanes.
+template <class V, int Lanes>
+std::vector<RtlResult> run_frames(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                  const RtlOptions& opt) {
+  RtlDriver<V, Lanes> d(opt);
+  std::vector<RtlResult> r;
+  for (const RtlFrame& f : frames) r.push_back(d.run(t, f));
+  return r;
+}
 
 }  // namespace cosim
 }  // namespace nlcwfs

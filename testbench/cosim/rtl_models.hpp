@@ -1,5 +1,5 @@
 // The Verilated RTL models this build holds, one per grid size (the sizes are
-// listed in testbench/CMakeLists.txt, NLCWFS_RTL_SIZES).
+// listed in testbench/CMakeLists.txt, NLCWFS_RTL_TOPS and NLCWFS_RTL_LANE_TOPS).
 #pragma once
 
 #include "cosim.hpp"
