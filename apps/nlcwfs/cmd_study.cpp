@@ -38,7 +38,7 @@ struct StudyOptions {
   OutputOptions out;
   int trials = 200;
   std::string sampling = "2,3,4,5,6,8";
-  std::string znear, zfar;  // zmap axes "A:B:K"; empty: the default (log_range.hpp)
+  std::string znear, zfar;  // zmap axes "A:B:K"; empty: the default (distance_range.hpp)
   std::string extra;        // fiveplane: the extra plane's z "A:B:K"; empty: kFiveplaneExtra
   int threads = 1;
   std::string store;  // empty: default_store_path(--out)

@@ -5,8 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "apps/nlcwfs/linear_range.hpp"
-#include "apps/nlcwfs/log_range.hpp"
+#include "apps/nlcwfs/distance_range.hpp"
 #include "apps/nlcwfs/study_grid.hpp"
 #include "apps/nlcwfs/typed_flags.hpp"
 #include "model/random.hpp"
@@ -113,7 +112,7 @@ std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials
 ZmapAxes zmap_axes(const SensorOptions& base, const std::string& znear, const std::string& zfar) {
   const auto [zn, zf] = near_far(base);
   auto axis = [](const std::string& flag, const std::string& text, double z) {
-    return (text.empty() ? LogRange{0.25 * z, 4 * z, 6} : parse_log_range(flag, text)).values();
+    return (text.empty() ? DistanceRange{Spacing::log, 0.25 * z, 4 * z, 6} : parse_distance_range(flag, text, Spacing::log)).values();
   };
   return {axis("--znear", znear, zn), axis("--zfar", zfar, zf)};
 }
@@ -138,7 +137,7 @@ std::vector<StudyConfig> fiveplane_configs(const SensorOptions& base, const std:
   const auto [zn, zf] = near_far(base);
   const std::vector<double> four{-zn, zn, -zf, zf};
   const std::string text = extra.empty() ? kFiveplaneExtra : extra;
-  const std::vector<double> zs = parse_linear_range("--extra", text).values();
+  const std::vector<double> zs = parse_distance_range("--extra", text, Spacing::linear).values();
   double z_max = zf;
   for (double z : zs) {
     if (z == 0.0 || std::find(four.begin(), four.end(), z) != four.end())

@@ -20,7 +20,7 @@ struct StudyConfig {
   int near_index = -1, far_index = -1;  // zmap: the cell of the map (Z_near, Z_far), else -1
 };
 
-// The axes of a zmap study: the flags' ranges, or the default (log_range.hpp).
+// The axes of a zmap study: the flags' ranges, or the default (distance_range.hpp).
 struct ZmapAxes {
   std::vector<double> z_near, z_far;  // m, ascending
 };
@@ -38,7 +38,7 @@ std::vector<StudyConfig> sampling_configs(const SensorOptions& base, const std::
 std::vector<StudyConfig> zmap_configs(const SensorOptions& base, const ZmapAxes& axes);
 
 // fiveplane: the symmetric four (-Zn, +Zn, -Zf, +Zf) first, then the four
-// with a fifth plane at each z of `extra` ("A:B:K", linear_range.hpp; default
+// with a fifth plane at each z of `extra` ("A:B:K", distance_range.hpp; default
 // kFiveplaneExtra) last in loop order, all on one detector (the crop for the
 // farthest of Z_far and |z|). An extra plane at 0 (the pupil) or at one of
 // the four is refused.

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "apps/nlcwfs/flag_origin.hpp"
-#include "apps/nlcwfs/log_range.hpp"
+#include "apps/nlcwfs/distance_range.hpp"
 #include "apps/nlcwfs/strict_number.hpp"
 
 namespace nlcwfs::app {
@@ -99,7 +99,7 @@ CLI::Option* add_list(CLI::App* c, const std::string& flag, std::string& target,
 CLI::Option* add_log_range(CLI::App* c, const std::string& flag, std::string& target, const std::string& help) {
   return typed(c, flag, help, kKindText, [&target, flag](const std::string& text) {
     refuse_empty(flag, text, "A:B:K");
-    parse_log_range(flag_label(flag), text);
+    parse_distance_range(flag_label(flag), text, Spacing::log);
     target = text;
   });
 }

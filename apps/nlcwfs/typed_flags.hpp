@@ -48,7 +48,7 @@ CLI::Option* add_text(CLI::App* c, const std::string& flag, std::string& target,
 CLI::Option* add_list(CLI::App* c, const std::string& flag, std::string& target, const std::string& help,
                       Bounds b);
 
-// A log-spaced range "A:B:K" (log_range.hpp), kept as text and checked now;
+// A log-spaced range "A:B:K" (distance_range.hpp), kept as text and checked now;
 // an empty target means the flag was not given.
 CLI::Option* add_log_range(CLI::App* c, const std::string& flag, std::string& target, const std::string& help);
 
