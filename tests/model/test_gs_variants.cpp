@@ -17,29 +17,13 @@
 #include "model/gs.hpp"
 #include "model/measurement.hpp"
 #include "model/sensor.hpp"
+#include "tests/model/gs_test_case.hpp"
 
 namespace nlcwfs {
 namespace {
 
-struct Case {
-  SensorSetup setup;
-  Measurement truth;
-};
-
-// The default configuration (D/r0 = 8, design planes), oversampling 1, seed 1.
-const Case& k1_case() {
-  static const Case c = [] {
-    const DesignInput in;
-    const Design d = design_sensor(in);
-    Case k{sensor_from_design(d, in), {}};
-    k.truth = simulate_screen_measurement(k.setup, 1, d.r0, 1);
-    return k;
-  }();
-  return c;
-}
-
 GsResult run(const GsConfig& cfg) {
-  const Case& c = k1_case();
+  const GsCase& c = k1_case();
   return GsReconstructor(c.setup, cfg).run(c.truth.intensities, nullptr, &c.truth.true_phase);
 }
 
@@ -59,7 +43,7 @@ TEST(GsVariants, ExplicitDefaultsAreThePlainLoopBitForBit) {
 
 TEST(GsVariants, RunIsIterateRepeated) {
   // One loop of run() from the flat start is one iterate() on that start.
-  const Case& c = k1_case();
+  const GsCase& c = k1_case();
   GsConfig one;
   one.max_iter = 1;
   const GsReconstructor gs(c.setup, one);
