@@ -10,6 +10,7 @@
 #include "apps/nlcwfs/config_args.hpp"
 #include "apps/nlcwfs/flag_origin.hpp"
 #include "apps/nlcwfs/interrupt.hpp"
+#include "apps/nlcwfs/keep_freed_memory.hpp"
 #ifdef NLCWFS_HAVE_MPI
 #include "apps/nlcwfs/study_mpi.hpp"
 #endif
@@ -28,6 +29,7 @@ int failing(int rc) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  nlcwfs::app::keep_freed_memory();
   nlcwfs::app::install_interrupt_handling();  // before any other thread exists
   CLI::App app{"nlcwfs: nonlinear curvature wavefront sensor reconstructor"};
   app.require_subcommand(1);
