@@ -44,26 +44,43 @@ endfunction()
 # Verilator's own make flow does with V*__ALL.cpp): parsing verilated.h is
 # most of the ~1 s each of a model's ~8 files takes, so a model drops from
 # ~10 s to ~2 s of compile time. The runtime's verilated*.cpp stay separate.
+# The models named in the global property NLCWFS_RTL_NO_UNITY stay one
+# translation unit per generated file.
 function(nlcwfs_rtl_unity lib)
   set_target_properties(${lib} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  get_property(no_unity GLOBAL PROPERTY NLCWFS_RTL_NO_UNITY)
   get_target_property(sources ${lib} SOURCES)
   foreach(src ${sources})
     if(src MATCHES "/verilated/${lib}/([^/]+)/[^/]+\\.cpp$")
-      set_source_files_properties(${src} PROPERTIES UNITY_GROUP ${CMAKE_MATCH_1})
+      if(CMAKE_MATCH_1 IN_LIST no_unity)
+        set_source_files_properties(${src} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+      else()
+        set_source_files_properties(${src} PROPERTIES UNITY_GROUP ${CMAKE_MATCH_1})
+      endif()
     endif()
   endforeach()
 endfunction()
 
-# nlcwfs_rtl_model(LIB PREFIX Vname TOP module [PARAMS -Gname=value ...] [TRACE]):
-# Verilates module TOP (from all of rtl/) into LIB as class PREFIX.
+# nlcwfs_rtl_model(LIB PREFIX Vname TOP module [PARAMS -Gname=value ...] [TRACE]
+#                  [ARGS verilator-args ...] [OPT_FAST flags] [OPT_SLOW flags]):
+# Verilates module TOP (from all of rtl/) into LIB as class PREFIX. OPT_FAST
+# and OPT_SLOW go to the compile of the generated eval and setup files (they
+# come after the build type's -O3, so they win).
 function(nlcwfs_rtl_model lib)
-  cmake_parse_arguments(M "TRACE" "PREFIX;TOP" "PARAMS" ${ARGN})
+  cmake_parse_arguments(M "TRACE" "PREFIX;TOP" "PARAMS;ARGS;OPT_FAST;OPT_SLOW" ${ARGN})
   set(trace "")
   if(M_TRACE)
     set(trace TRACE_FST)
   endif()
+  set(opt "")
+  if(M_OPT_FAST)
+    list(APPEND opt OPT_FAST ${M_OPT_FAST})
+  endif()
+  if(M_OPT_SLOW)
+    list(APPEND opt OPT_SLOW ${M_OPT_SLOW})
+  endif()
   verilate(${lib} ${trace} SOURCES ${NLCWFS_RTL_SOURCES} TOP_MODULE ${M_TOP} PREFIX ${M_PREFIX}
-           VERILATOR_ARGS ${NLCWFS_VERILATOR_ARGS} ${M_PARAMS}
+           VERILATOR_ARGS ${NLCWFS_VERILATOR_ARGS} ${M_ARGS} ${M_PARAMS} ${opt}
            DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/verilated/${lib}/${M_PREFIX})
 endfunction()
 
@@ -90,10 +107,10 @@ set(NLCWFS_RTL_TOPS "32:5:default_dr4:0:" "128:7:default_dr8:1:" "32:5:default_d
 # is the N = 32 top with 4 lanes, CI's lanes cosimulation (testbench/cosim
 # rtl_n32l4.cpp); Vtop32l4v the same with the GS variant units.
 set(NLCWFS_RTL_LANE_TOPS "32:5:default_dr4:0:l4:4" "32:5:default_dr4:1:l4v:4")
-nlcwfs_rtl_library(nlcwfs_rtl_tops)
-add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
-foreach(top ${NLCWFS_RTL_TOPS} ${NLCWFS_RTL_LANE_TOPS})
-  string(REPLACE ":" ";" parts ${top})
+# nlcwfs_rtl_top(LIB SPEC [nlcwfs_rtl_model options]): the top of SPEC,
+# n:log2n:cfg:variants[:suffix[:lanes]], into LIB as class Vtop<n><suffix>.
+function(nlcwfs_rtl_top lib spec)
+  string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 n)
   list(GET parts 1 log2n)
   list(GET parts 2 cfg)
@@ -107,15 +124,50 @@ foreach(top ${NLCWFS_RTL_TOPS} ${NLCWFS_RTL_LANE_TOPS})
   if(len GREATER 5)
     list(GET parts 5 lanes)
   endif()
-  nlcwfs_rtl_model(nlcwfs_rtl_tops PREFIX Vtop${n}${suffix} TOP nlcwfs_top TRACE
+  nlcwfs_rtl_model(${lib} PREFIX Vtop${n}${suffix} TOP nlcwfs_top ${ARGN}
                    PARAMS -GLog2N=${log2n} -GLanes=${lanes} "-GVariantUnits=1'b${variants}" -GTwiddleFile=\"${NLCWFS_HLS_GEN}/${cfg}_twiddle.mem\"
                           -GCordicFile=\"${NLCWFS_HLS_GEN}/${cfg}_cordic.mem\")
+endfunction()
+
+nlcwfs_rtl_library(nlcwfs_rtl_tops)
+add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
+foreach(top ${NLCWFS_RTL_TOPS} ${NLCWFS_RTL_LANE_TOPS})
+  nlcwfs_rtl_top(nlcwfs_rtl_tops ${top} TRACE)
 endforeach()
+
+# The other lane counts at N = 32 (L = 2, 8, 16, plain and with the GS
+# variant units) for testbench/cosim_all_lanes.sh, issue 11's cosimulation
+# at every L (docs/results.md, "The lanes in the RTL, cosimulated"). Off by
+# default: CI covers L = 1 and 4. Their generated C++ grows with L (26 MB
+# at L = 16 without waveforms, its clocked functions up to 9,500 lines), and
+# GCC's time grows faster than a function's size, so these tops are built for
+# compile time: no waveform (--trace-fst would double the code), the
+# generated functions split at 1,000 statements (--output-split-cfuncs),
+# every file its own translation unit (no unity build) so a parallel make
+# shares them out, and the run-once setup code (Verilator's "slow" files:
+# reset, initial values) at -O0. docs/results.md, "The lanes in the RTL,
+# cosimulated", has the compile times.
+option(NLCWFS_RTL_ALL_LANES "Also build the N = 32 RTL tops with 2, 8 and 16 lanes (nlcwfs cosim --lanes)" OFF)
+set(NLCWFS_RTL_ALL_LANE_TOPS "32:5:default_dr4:0:l2:2" "32:5:default_dr4:1:l2v:2" "32:5:default_dr4:0:l8:8"
+                             "32:5:default_dr4:1:l8v:8" "32:5:default_dr4:0:l16:16" "32:5:default_dr4:1:l16v:16")
+set(NLCWFS_RTL_ALL_LANE_WRAPPERS "")
+if(NLCWFS_RTL_ALL_LANES)
+  foreach(top ${NLCWFS_RTL_ALL_LANE_TOPS})
+    nlcwfs_rtl_top(nlcwfs_rtl_tops ${top} ARGS --output-split-cfuncs 1000 OPT_SLOW -O0)
+    string(REPLACE ":" ";" parts ${top})
+    list(GET parts 4 suffix)
+    list(APPEND NLCWFS_RTL_ALL_LANE_WRAPPERS cosim/rtl_n32${suffix}.cpp)
+    set_property(GLOBAL APPEND PROPERTY NLCWFS_RTL_NO_UNITY Vtop32${suffix})
+  endforeach()
+endif()
 find_package(ZLIB REQUIRED)  # FST waveforms
 target_link_libraries(nlcwfs_rtl_tops PUBLIC ZLIB::ZLIB)
 
 add_library(nlcwfs_cosim STATIC cosim/cosim.cpp cosim/rtl_n32.cpp cosim/rtl_n32v.cpp cosim/rtl_n128.cpp)
-target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp cosim/rtl_n32l4v.cpp)
+target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp cosim/rtl_n32l4v.cpp ${NLCWFS_RTL_ALL_LANE_WRAPPERS})
+if(NLCWFS_RTL_ALL_LANES)
+  target_compile_definitions(nlcwfs_cosim PRIVATE NLCWFS_RTL_ALL_LANES=1)
+endif()
 target_include_directories(nlcwfs_cosim PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cosim)
 target_include_directories(nlcwfs_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_compile_definitions(nlcwfs_cosim PRIVATE VM_TRACE=1 VM_TRACE_FST=1)

@@ -18,10 +18,54 @@ std::vector<int> rtl_sizes() { return {32, 128}; }
 
 bool rtl_variant_units(int n, bool needed) { return n == 128 || needed; }
 
+// N = 32: 1 and 4 lanes in every build (CI's), 2, 8 and 16 with
+// NLCWFS_RTL_ALL_LANES (testbench/CMakeLists.txt; docs/usage.md, "cosim").
 std::vector<int> rtl_lanes(int n) {
+#ifdef NLCWFS_RTL_ALL_LANES
+  if (n == 32) return {1, 2, 4, 8, 16};
+#else
   if (n == 32) return {1, 4};
+#endif
   return {1};
 }
+
+namespace {
+
+using RtlRun = std::vector<RtlResult> (*)(const hls::TableWords&, const std::vector<RtlFrame>&, const RtlOptions&);
+
+// The N = 32 top with `lanes` lanes, or null if none is built.
+RtlRun n32_lane_top(int lanes, bool variant_units) {
+  switch (lanes) {
+    case 4: return variant_units ? &run_rtl_n32l4v : &run_rtl_n32l4;
+#ifdef NLCWFS_RTL_ALL_LANES
+    case 2: return variant_units ? &run_rtl_n32l2v : &run_rtl_n32l2;
+    case 8: return variant_units ? &run_rtl_n32l8v : &run_rtl_n32l8;
+    case 16: return variant_units ? &run_rtl_n32l16v : &run_rtl_n32l16;
+#endif
+    default: return nullptr;
+  }
+}
+
+// The C model twin of the N = 32 top with L lanes.
+template <int L>
+hls::KernelFn n32_kernel(bool variant_units) {
+  return variant_units ? &hls::run_kernel<hls::VariantParams<32>::WithLanes<L>>
+                       : &hls::run_kernel<hls::DefaultParams<32>::WithLanes<L>>;
+}
+
+hls::KernelFn n32_lane_kernel(int lanes, bool variant_units) {
+  switch (lanes) {
+    case 4: return n32_kernel<4>(variant_units);
+#ifdef NLCWFS_RTL_ALL_LANES
+    case 2: return n32_kernel<2>(variant_units);
+    case 8: return n32_kernel<8>(variant_units);
+    case 16: return n32_kernel<16>(variant_units);
+#endif
+    default: return nullptr;
+  }
+}
+
+}  // namespace
 
 bool rtl_built_for(int n) {
   const auto s = rtl_sizes();
@@ -33,7 +77,8 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
   if (t.coef_bits != 18 || t.cordic_angles.size() != 16)
     throw std::invalid_argument("cosim: the RTL is built at the default widths (coefficients 18 bits, CORDIC 16)");
   if (opt.lanes != 1) {
-    if (opt.lanes == 4 && t.n == 32) return opt.variant_units ? run_rtl_n32l4v(t, frames, opt) : run_rtl_n32l4(t, frames, opt);
+    const RtlRun run = t.n == 32 ? n32_lane_top(opt.lanes, opt.variant_units) : nullptr;
+    if (run) return run(t, frames, opt);
     std::ostringstream s;
     s << "cosim: no RTL model with " << opt.lanes << " lanes for n = " << t.n << "; built lanes at n = " << t.n << ":";
     for (int l : rtl_lanes(t.n)) s << " " << l;
@@ -71,10 +116,9 @@ ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_
   if (lanes == 1) {
     const hls::KernelInstance* inst = hls::find_instance(t.n, w, variant_units);
     if (inst) fn = inst->fn;
-  } else if (lanes == 4 && t.n == 32 && t.coef_bits == 18 && t.cordic_angles.size() == 16) {
-    // The twins of the Vtop32l4 and Vtop32l4v models.
-    fn = variant_units ? &hls::run_kernel<hls::VariantParams<32>::WithLanes<4>>
-                       : &hls::run_kernel<hls::DefaultParams<32>::WithLanes<4>>;
+  } else if (t.n == 32 && t.coef_bits == 18 && t.cordic_angles.size() == 16) {
+    // The twins of the Vtop32l<L> and Vtop32l<L>v models.
+    fn = n32_lane_kernel(lanes, variant_units);
   }
   if (!fn)
     throw std::invalid_argument("cosim: no C model instance for n = " + std::to_string(t.n) +

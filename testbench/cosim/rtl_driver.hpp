@@ -11,7 +11,9 @@
 // words per AXI4-Stream beat (word k in tdata bits [16k +: 16]; TLAST of a
 // beat is that of its last word), packed by tdata_words.hpp into the port's
 // integer (L <= 4) or VlWide (L = 8, 16). run_frames: the frames of a
-// wrapper (rtl_n*.cpp) through one driver.
+// wrapper (rtl_n*.cpp) through one driver. A model Verilated without
+// --trace-fst (the NLCWFS_RTL_ALL_LANES tops, testbench/CMakeLists.txt) has
+// no trace(); asking it for a waveform is refused.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +21,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "cosim.hpp"
@@ -39,6 +43,13 @@ constexpr std::uint8_t kCtrl = 0x00, kPlanes = 0x01, kMaxIter = 0x02, kCropLo = 
                        kTblRe = 0x21, kTblIm = 0x22, kPupilRow = 0x28, kPupilCommit = 0x29, kPupilWord = 0x30;
 }  // namespace reg
 
+// Whether model V was Verilated with FST tracing (it then has trace()).
+template <class V, class = void>
+struct HasFstTrace : std::false_type {};
+template <class V>
+struct HasFstTrace<V, decltype(std::declval<V&>().trace(static_cast<VerilatedFstC*>(nullptr), 0), void())>
+    : std::true_type {};
+
 template <class V, int Lanes = 1>
 class RtlDriver {
   static_assert(Lanes == 1 || Lanes == 2 || Lanes == 4 || Lanes == 8 || Lanes == 16,
@@ -49,12 +60,7 @@ class RtlDriver {
     ctx_ = std::make_unique<VerilatedContext>();
     if (!opt.trace_fst.empty()) ctx_->traceEverOn(true);
     model_ = std::make_unique<V>(ctx_.get());
-    if (!opt.trace_fst.empty()) {
-      fst_ = std::make_unique<VerilatedFstC>();
-      model_->trace(fst_.get(), 99);
-      fst_->open(opt.trace_fst.c_str());
-      if (!fst_->isOpen()) throw std::runtime_error("cosim: cannot write the waveform " + opt.trace_fst);
-    }
+    if (!opt.trace_fst.empty()) open_trace(opt.trace_fst);
     idle_inputs();
     model_->rst_ni = 0;
     for (int i = 0; i < 3; ++i) tick();
@@ -134,6 +140,19 @@ class RtlDriver {
   }
 
  private:
+  void open_trace(const std::string& path) {
+    if constexpr (HasFstTrace<V>::value) {
+      fst_ = std::make_unique<VerilatedFstC>();
+      model_->trace(fst_.get(), 99);
+      fst_->open(path.c_str());
+      if (!fst_->isOpen()) throw std::runtime_error("cosim: cannot write the waveform " + path);
+    } else {
+      throw std::invalid_argument("cosim: the RTL top with " + std::to_string(Lanes) +
+                                  " lanes is built without waveforms (NLCWFS_RTL_ALL_LANES); --trace is "
+                                  "allowed on the tops with 1 or 4 lanes");
+    }
+  }
+
   // The beat from word i: Lanes words, zeros past the frame's end.
   template <class T>
   static void set_beat(T& d, const RtlFrame& f, std::size_t i) {

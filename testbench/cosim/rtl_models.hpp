@@ -15,6 +15,19 @@ std::vector<RtlResult> run_rtl_n32l4(const hls::TableWords& t, const std::vector
                                      const RtlOptions& opt);
 std::vector<RtlResult> run_rtl_n32l4v(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                       const RtlOptions& opt);
+// Built with NLCWFS_RTL_ALL_LANES only (testbench/CMakeLists.txt).
+std::vector<RtlResult> run_rtl_n32l2(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                     const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l2v(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                      const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l8(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                     const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l8v(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                      const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l16(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                      const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l16v(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                       const RtlOptions& opt);
 std::vector<RtlResult> run_rtl_n128(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                     const RtlOptions& opt);
 

@@ -5,8 +5,8 @@
 // 1125; the plain loop, --pupil-amplitude off --relax 1, on the plain top:
 // pass 387, load 1106; unload 257 on both) and the latency equal to the
 // model's;
-// an L without a Verilated top, or not a lane count, exits 2 naming the value
-// and the allowed ones.
+// an L without a Verilated top (lanes at N = 128), or not a lane count, exits
+// 2 naming the value and the allowed ones.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -74,10 +74,13 @@ TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
   expect_four_lane_clocks(p, 256 + 131, 1106, 82);
 }
 
+// No build has a top with lanes at N = 128 (NLCWFS_RTL_ALL_LANES adds the
+// N = 32 ones), so the default configuration's --lanes 4 is refused in every
+// build.
 TEST_F(CosimLanes, RefusesALaneCountWithoutATop) {
-  const Result a = nlcwfs({"cosim", "--lanes", "8"});
+  const Result a = run_nlcwfs({"cosim", "--lanes", "4"}, dir_, dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_EQ(a.rc, 2);
-  EXPECT_TRUE(contains(a.err, "--lanes 8") && contains(a.err, "1, 4")) << a.err;
+  EXPECT_TRUE(contains(a.err, "--lanes 4") && contains(a.err, "n = 128") && contains(a.err, "lanes 1")) << a.err;
   const Result b = nlcwfs({"cosim", "--lanes", "3"});
   EXPECT_EQ(b.rc, 2);
   EXPECT_TRUE(contains(b.err, "3") && contains(b.err, "1, 2, 4, 8 or 16")) << b.err;
