@@ -100,6 +100,12 @@ class PassEngine {
   static constexpr int kN = P::N;
   static constexpr int kL = P::kLanes;
   static constexpr long kSamples = long(P::kPixels) / kL;  // tokens per lane that carry a pixel
+  // Clocks of one pass, one loop iteration each: the cycle model's pass at
+  // this N, L and these latencies (hls/cycles.hpp), a constant of the
+  // template parameters, so the pass loop's LOOP_TRIPCOUNT (HLS accepts a
+  // constexpr there) gives the tool's latency report the right count at
+  // every L. The tests assert it equals the clocks the loop runs.
+  static constexpr int kPassClocks = static_cast<int>(CycleModel::of<P>(1).pass());
   using Banks = BanksOf<P>;
 
   // Runs one pass; returns its clock count. `metric` (support mode) receives
@@ -130,12 +136,12 @@ class PassEngine {
     tc.a0_gain = in.a0_gain;
     tc.relax = in.relax;
 #ifndef __SYNTHESIS__
-    const long budget = CycleModel::of<P>(1).pass() + 16;
+    const long budget = kPassClocks + 16;
 #endif
   NLCWFS_HLS_LOOP(pass_loop)
     while (written < kSamples) {
       NLCWFS_HLS_PRAGMA(HLS PIPELINE II = 1)
-      NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 16723 max = 16723)
+      NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = kPassClocks max = kPassClocks)
       // The writer writes the address the reader read about a pass latency
       // earlier, and each address is read once per pass: no read of this
       // loop follows a write to the same address.

@@ -10,6 +10,7 @@
 #include "hls/cycles.hpp"
 #include "hls/host/host.hpp"
 #include "hls/host/host_run.hpp"
+#include "hls/pass.hpp"
 #include "hls_test_util.hpp"
 
 namespace nlcwfs {
@@ -48,6 +49,8 @@ void expect_model_clocks(const KernelResult& r, int iters) {
   EXPECT_EQ(r.cycles.unload, m.unload()) << "L = " << P::kLanes;
   EXPECT_EQ(r.cycles.pass_min, m.pass()) << "L = " << P::kLanes;
   EXPECT_EQ(r.cycles.pass_max, m.pass()) << "L = " << P::kLanes;
+  // The pass loop's LOOP_TRIPCOUNT is the clocks it runs.
+  EXPECT_EQ(r.cycles.pass_max, PassEngine<P>::kPassClocks) << "L = " << P::kLanes;
   EXPECT_EQ(r.cycles.passes, iters * m.iteration()) << "L = " << P::kLanes;
   EXPECT_EQ(r.cycles.total(), m.frame(iters)) << "L = " << P::kLanes;
 }
