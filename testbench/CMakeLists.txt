@@ -62,20 +62,17 @@ function(nlcwfs_rtl_unity lib)
 endfunction()
 
 # nlcwfs_rtl_model(LIB PREFIX Vname TOP module [PARAMS -Gname=value ...] [TRACE]
-#                  [ARGS verilator-args ...] [OPT_FAST flags] [OPT_SLOW flags]):
-# Verilates module TOP (from all of rtl/) into LIB as class PREFIX. OPT_FAST
-# and OPT_SLOW go to the compile of the generated eval and setup files (they
-# come after the build type's -O3, so they win).
+#                  [ARGS verilator-args ...] [OPT_SLOW flags]):
+# Verilates module TOP (from all of rtl/) into LIB as class PREFIX. OPT_SLOW
+# goes to the compile of the generated run-once setup files (after the build
+# type's -O3, so it wins).
 function(nlcwfs_rtl_model lib)
-  cmake_parse_arguments(M "TRACE" "PREFIX;TOP" "PARAMS;ARGS;OPT_FAST;OPT_SLOW" ${ARGN})
+  cmake_parse_arguments(M "TRACE" "PREFIX;TOP" "PARAMS;ARGS;OPT_SLOW" ${ARGN})
   set(trace "")
   if(M_TRACE)
     set(trace TRACE_FST)
   endif()
   set(opt "")
-  if(M_OPT_FAST)
-    list(APPEND opt OPT_FAST ${M_OPT_FAST})
-  endif()
   if(M_OPT_SLOW)
     list(APPEND opt OPT_SLOW ${M_OPT_SLOW})
   endif()
