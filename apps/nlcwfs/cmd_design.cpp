@@ -71,10 +71,10 @@ void run_optimize(const DesignOptions& o, const OptimizeOptions& opt) {
     std::printf("nlCWFS design --optimize  D = %g m, lambda = %g m, D/r0 = %g (r0 = %g m)\n", o.diameter,
                 o.wavelength, o.d_r0, report["r0_m"].get<double>());
     std::printf("  search: the symmetric four planes (+Zf, -Zf, +Zn, -Zn), from the rule's; steps x2^(1/2), then x2^(1/4)\n");
-    std::printf("  Z_near %.3f-%.3f km (Z_T/4 to 4 Z_T), Z_far %.3f-%.3f km (from C D^2/lambda or Z_far/4, to 4 Z_far or "
+    std::printf("  Z_near from %.3f km (Z_T/4), Z_far %.3f-%.3f km (from C D^2/lambda or Z_far/4, to 4 Z_far or "
                 "--far-max), Z_near < Z_far\n",
-                search["z_near_range_m"][0].get<double>() / 1e3, search["z_near_range_m"][1].get<double>() / 1e3,
-                search["z_far_range_m"][0].get<double>() / 1e3, search["z_far_range_m"][1].get<double>() / 1e3);
+                search["z_near_range_m"][0].get<double>() / 1e3, search["z_far_range_m"][0].get<double>() / 1e3,
+                search["z_far_range_m"][1].get<double>() / 1e3);
     std::printf("  one %d px detector crop, the beam's at Z_far = %.3f km; each point on the grid N of its own far plane\n",
                 plan.detector_px, search["z_far_range_m"][1].get<double>() / 1e3);
     std::printf("  at most %d points x %d screens (seeds %llu-%llu), default GS method, fft %s, oversample %d\n",

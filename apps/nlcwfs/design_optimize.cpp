@@ -22,8 +22,8 @@ namespace {
 const char* const kSearchFlags[] = {"--screens",    "--seed",        "--fft",    "--oversample",
                                     "--threads",    "--evaluations", "--far-max"};
 
-// Z_near and Z_far within a factor of this of the rule's, the default map of
-// study zmap (docs/usage.md, "study zmap").
+// Z_near from the rule's over this, Z_far from its over this to its times
+// this: the default map of study zmap (docs/usage.md, "study zmap").
 constexpr double kBoxFactor = 4.0;
 
 DesignInput design_input(const SensorOptions& o) {
@@ -139,10 +139,12 @@ SearchPlan plan_search(const DesignOptions& d, const OptimizeOptions& o) {
   b.z_near_rule = rule.z_near;
   b.z_far_rule = rule.z_far;
   b.z_near_lo = rule.z_near / kBoxFactor;
-  b.z_near_hi = rule.z_near * kBoxFactor;
+  // No bound of its own above: Z_near < Z_far bounds it (at D/r0 = 16 the
+  // map's best cell is at 4 Z_T, its largest Z_near; docs/results.md).
   // The paper's C D^2/lambda is a lower bound on Z_far (model/design.hpp).
   b.z_far_lo = std::max(rule.z_far / kBoxFactor, paper_far);
   b.z_far_hi = o.far_max > 0 ? o.far_max : rule.z_far * kBoxFactor;
+  b.z_near_hi = b.z_far_hi;
   b.max_evaluations = o.evaluations;
   const std::string far_label =
       o.far_max > 0 ? flag_value("--far-max", o.far_max) : "the search's far bound 4 Z_far = " + number_text(b.z_far_hi) + " m (--far-max)";
