@@ -101,8 +101,11 @@ TEST_F(DesignOptimize, StopsAtItsBudget) {
 
 TEST_F(DesignOptimize, SameOutputAtOneAndTwoThreads) {
   for (const std::vector<std::string>& more : {std::vector<std::string>{"--json"}, std::vector<std::string>{}}) {
-    const Result a = ok(kSmall + more + std::vector<std::string>{"--threads", "1", "--screens", "2"});
-    const Result b = ok(kSmall + more + std::vector<std::string>{"--threads", "2", "--screens", "2"});
+    // Two screens, so the two workers share each point's screens; 10 points, into the finer step.
+    const std::vector<std::string> two{"--screens", "2", "--evaluations", "10"};
+    const Result a = ok(kSmall + more + two + std::vector<std::string>{"--threads", "1"});
+    const Result b = ok(kSmall + more + two + std::vector<std::string>{"--threads", "2"});
+    EXPECT_TRUE(contains(a.out, more.empty() ? "x1.1892" : "1.189207")) << a.out;  // it reached the finer step
     EXPECT_EQ(a.out, b.out);
   }
 }
