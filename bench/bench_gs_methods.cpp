@@ -148,6 +148,7 @@ int run(const Options& o) {
   // The methods are named against the plain loop ("baseline").
   GsConfig base = GsConfig::plain_loop();
   base.fft = o.fft;
+  base.tol = bench::kIssue9Tol;
   const double loop_passes = 2.0 * double(setup.planes.size() + 1);
   std::printf("| method | mean loops | not converged in %d | WFE mean / median (nm) | wrapped mean (nm) | failed unwraps | FFT passes per frame |\n",
               base.max_iter);

@@ -74,7 +74,7 @@ Options parse(int argc, char** argv) {
   }
   if (o.screens < 1) throw std::invalid_argument("screens = " + std::to_string(o.screens) + ": must be >= 1");
   if (o.orders.empty()) o.orders = {"0123", "3210"};
-  if (o.tols_nm.empty()) o.tols_nm = {1.0};
+  if (o.tols_nm.empty()) o.tols_nm = {bench::kIssue9Tol * 1e9};
   for (double t : o.tols_nm)
     if (!(t >= 0.0 && t < 1e6)) throw std::invalid_argument("tol = " + format_g(t) + " nm: must be in [0, 1e6)");
   for (std::size_t i = 1; i < o.stalls.size(); ++i)

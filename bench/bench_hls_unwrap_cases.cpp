@@ -1,9 +1,9 @@
 // The unwrapper on stored reconstructions (issue 9's unwrapping target;
 // docs/results.md, "Unwrapping"). Runs the product's GS method (planes far
 // first, order 3210 of the bench indices; pupil amplitude reset; relax 1.2,
-// as bench_hls_plane_order --order 3210 --pupamp on --relax 1.2) on both
-// engines once, keeps their wrapped phases in a cache file, then scores each
-// cut rule on the same phases, so a rule can be measured without re-running
+// as bench_hls_plane_order --order 3210 --pupamp on --relax 1.2, at its
+// tol 1 nm, bench::kIssue9Tol) on both engines once, keeps their wrapped
+// phases in a cache file, then scores each cut rule on the same phases, so a rule can be measured without re-running
 // GS. --method plain runs the plain loop in the bench order 0123 instead
 // (bench_gs_methods' baseline, whose stagnated screens hold many residues).
 // Per rule and engine: failed unwraps (issue 9's definition: unwrapped
@@ -99,6 +99,7 @@ bool load(const Options& o, int n, std::vector<Case>& cases) {
 std::vector<Case> run_gs(const Options& o, const SensorSetup& s, const std::vector<Measurement>& screens) {
   GsConfig cfg = o.plain ? GsConfig::plain_loop() : GsConfig{};  // product: pupil amplitude reset, relax 1.2
   cfg.fft = FftBackend::fftw;
+  cfg.tol = bench::kIssue9Tol;
   const GsReconstructor gs(s, cfg);
   std::vector<Case> cases;
   for (const Measurement& m : screens) {

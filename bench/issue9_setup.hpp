@@ -1,8 +1,8 @@
-// The sensors of issue 9's configurations, shared by bench_gs_methods and
-// bench_hls_plane_order: the design calculator at D/r0 = 8 ("default", its
-// planes listed -Zn, +Zn, -Zf, +Zf) or 4 ("paper", planes -47, 47, -180,
-// 180 km, grid and crop fitted to the farthest), 4 px per r0, 532 nm,
-// D = 0.5 m; and its screens (seed, seed + 1, ...) measured as `nlcwfs
+// The sensors of issue 9's configurations, shared by bench_gs_methods,
+// bench_hls_plane_order and bench_hls_unwrap_cases: the design calculator
+// at D/r0 = 8 ("default", its planes listed -Zn, +Zn, -Zf, +Zf) or 4
+// ("paper", planes -47, 47, -180, 180 km, grid and crop fitted to the
+// farthest), 4 px per r0, 532 nm, D = 0.5 m; and its screens (seed, seed + 1, ...) measured as `nlcwfs
 // reconstruct` measures them (model/measurement, simulate_measurement).
 #pragma once
 
@@ -18,6 +18,12 @@
 #include "model/sensor.hpp"
 
 namespace nlcwfs::bench {
+
+// The stopping tolerance of issue 9's benches, m: 1 nm, the default when
+// docs/results.md measured their tables with them (before "The stopping
+// rule" made it 4 nm), so that the commands there still give those tables
+// and a bench cache stays valid. bench_hls_plane_order --tol measures others.
+constexpr double kIssue9Tol = 1e-9;
 
 inline SensorSetup issue9_setup(const std::string& config, double& r0) {
   if (config != "paper" && config != "default")

@@ -57,7 +57,7 @@ struct SensorOptions {
   double photons = 1e7;
   bool poisson = false;
   double read_noise = 0.0;
-  double tol = 1e-9;
+  double tol = GsConfig::kDefaultTol;         // GsConfig::tol, m
   int max_iter = 20;
   std::string pupil_amplitude = "on";         // GsConfig::pupil_amplitude: on or off
   double relax = GsConfig::kDefaultRelax;     // GsConfig::amplitude_relax, in (0, 2)

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "hls/params.hpp"
+#include "model/gs.hpp"
 #include "model/sensor.hpp"
 
 namespace nlcwfs::hls {
@@ -46,7 +47,7 @@ struct TableSpec {
   int angle_bits = 16;
   int angle_guard = 4;
   int gain_bits = 18;
-  double tol_m = 1e-9;
+  double tol_m = GsConfig::kDefaultTol;  // the model's default, so a default table stops where model/gs.cpp does
   int max_iter = 20;
 
   void validate() const;  // throws std::invalid_argument naming the bad value

@@ -25,8 +25,8 @@ struct TopCase {
 // D/r0 = 4 at 4 px per r0 with the paper's rule (model/design.hpp,
 // paper_rule_design): N = 32, the size CI cosimulates (the design gives 64).
 // pupamp, relax: the GS variants (hls::KernelConfig pupil_amplitude, relax word).
-inline TopCase top_case(double d_r0, int oversample, std::uint64_t seed, int max_iter = 20, double tol_m = 1e-9,
-                        bool pupamp = false, double relax = 1.0) {
+inline TopCase top_case(double d_r0, int oversample, std::uint64_t seed, int max_iter = 20,
+                        double tol_m = GsConfig::kDefaultTol, bool pupamp = false, double relax = 1.0) {
   DesignInput in;
   in.d_r0 = d_r0;
   const Design d = paper_rule_design(in);
