@@ -80,7 +80,8 @@ struct GsConfig {
   bool change_of_gs_step = false;
 
   // The plain loop: every variant off (the defaults before issue 9's method
-  // became the default); its results are the old default's bit for bit.
+  // became the default); with tol = 1e-9 (the old stop) its results are the
+  // old default's bit for bit. It keeps the default tol: a method, not a stop.
   static GsConfig plain_loop();
 
   void validate() const;

@@ -1,7 +1,8 @@
 // The default GS method is the same in every layer (docs/results.md, "What
 // became default, and what did not"): the double model's GsConfig, the
 // design calculator's plane list, the host's kernel config and instance, the
-// synthesis top and the RTL top's parameter default. And the opt-out
+// synthesis top and the RTL top's parameter default; and so is the stopping
+// tolerance, 4 nm (docs/results.md, "The stopping rule"). And the opt-out
 // (GsConfig::plain_loop()) runs the plain kernel, bit for bit and clock for
 // clock, as before the method became the default.
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "hls/generated/default_dr8.hpp"
 #include "hls/host/host.hpp"
 #include "hls/host/host_run.hpp"
 #include "hls/top.hpp"
@@ -36,6 +38,20 @@ TEST(DefaultMethod, DoubleModelDefaultsArePupilAmplitudeAndRelax) {
   EXPECT_FALSE(plain.pupil_amplitude);
   EXPECT_EQ(plain.amplitude_relax, 1.0);
   EXPECT_EQ(plain.variant_in_use(), "");
+}
+
+TEST(DefaultMethod, ToleranceIsFourNanometresInEveryLayer) {
+  EXPECT_EQ(GsConfig::kDefaultTol, 4e-9);
+  EXPECT_EQ(GsConfig().tol, GsConfig::kDefaultTol);
+  EXPECT_EQ(GsConfig::plain_loop().tol, GsConfig::kDefaultTol) << "the plain loop is a method, not a stop";
+  EXPECT_EQ(TableSpec().tol_m, GsConfig::kDefaultTol);
+  // The default tables' word, compiled in: ceil((4 nm / 532 nm 2^16)^2 797
+  // pupil pixels) = ceil(492.752^2 797); 1 nm gave 12094695.
+  EXPECT_EQ(generated::default_dr8::kTolSqN, 193515119u);
+  // The host's, made at run time for the same setup, is the same word.
+  const TableWords t = host_tables(test::design_setup(8.0), GsConfig(), FixedWidths());
+  EXPECT_EQ(t.config.n_pupil, 797);
+  EXPECT_EQ(t.config.tol_sq_n, generated::default_dr8::kTolSqN);
 }
 
 TEST(DefaultMethod, DesignPlanesAreFarFirst) {

@@ -79,6 +79,10 @@ const Variant kVariants[] = {
 TEST(GsVariants, EachIsDeterministicChangesTheLoopAndReachesTheTruthAtK1) {
   GsConfig plain = GsConfig::plain_loop();
   plain.max_iter = 40;
+  // 1 nm, tighter than the default stop (4 nm): "reaches the truth" is then
+  // the variant's fixed point, not where the tolerance cut the loop (at 4 nm
+  // heavy ball stops at 2.4 nm).
+  plain.tol = 1e-9;
   const GsResult base = run(plain);
   for (const Variant& v : kVariants) {
     GsConfig cfg = plain;
