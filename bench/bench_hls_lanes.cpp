@@ -118,19 +118,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_hls_lanes [plain_default plain_paper variant_default variant_paper]\n");
     return 2;
   }
-  // Defaults: the fixed engine's mean loops of docs/results.md, "The plane
-  // order on both engines" and "The kernel's GS variants on both engines"
-  // (100 screens, K = 4): plain 0123, and 3210,pupamp,relax=1.3.
+  // Defaults: the fixed engine's mean loops of docs/results.md (100 screens
+  // from seed 501, K = 4): the plain loop in the paper's order 0123 at
+  // tol 1 nm ("The plane order on both engines"), and the default method
+  // 3210,pupamp,relax=1.2 at its tol 4 nm ("The stopping rule").
   // The third column is the loop cap (20, the default max_iter): the
   // latency of a frame that does not converge, the worst case.
   const Row plain[3] = {{"default", arg(argc, argv, 1, 14.22)}, {"paper", arg(argc, argv, 2, 9.90)}, {"20 loops", 20}};
   const Row variant[3] = {
-      {"default", arg(argc, argv, 3, 9.12)}, {"paper", arg(argc, argv, 4, 6.91)}, {"20 loops", 20}};
+      {"default", arg(argc, argv, 3, 7.42)}, {"paper", arg(argc, argv, 4, 4.84)}, {"20 loops", 20}};
   std::printf("N 128, P 4, %.0f MHz; loops: plain %.2f (default) / %.2f (paper's planes), "
               "variant units %.2f / %.2f\n",
               CycleModel::kClockHz / 1e6, plain[0].loops, plain[1].loops, variant[0].loops, variant[1].loops);
-  table<nlcwfs::hls::DefaultParams<128>>("Plain kernel (DefaultParams<128>), GS order 0123:", plain);
-  table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), 3210,pupamp,relax=1.3:",
+  table<nlcwfs::hls::DefaultParams<128>>("Plain kernel (DefaultParams<128>), GS order 0123, tol 1 nm:", plain);
+  table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method 3210,pupamp,relax=1.2, tol 4 nm:",
                                          variant);
   target_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
   return 0;

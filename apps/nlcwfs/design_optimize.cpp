@@ -19,8 +19,8 @@ namespace nlcwfs::app {
 namespace {
 
 // The flags that only the search reads.
-const char* const kSearchFlags[] = {"--screens",    "--seed",        "--fft",    "--oversample",
-                                    "--threads",    "--evaluations", "--far-max"};
+const char* const kSearchFlags[] = {"--screens", "--seed",        "--fft",     "--oversample",
+                                    "--tol",     "--threads",     "--evaluations", "--far-max"};
 
 // Z_near from the rule's over this, Z_far from its over this to its times
 // this: the default map of study zmap (docs/usage.md, "study zmap").
@@ -103,6 +103,7 @@ void add_optimize_flags(CLI::App* c, OptimizeOptions& o) {
   add_seed(c, "--seed", o.seed, "--optimize: seed of screen 0 (screen s uses seed + s)");
   add_text(c, "--fft", o.fft, "--optimize: FFT backend, kiss or fftw");
   add_integer(c, "--oversample", o.oversample, "--optimize: truth oversampling K (1-16)", 1, 16);
+  add_real(c, "--tol", o.tol, "--optimize: GS tolerance, RMS wavefront change, m", Bounds::at_least(0.0));
   add_threads_flag(c, o.threads);
   add_integer(c, "--evaluations", o.evaluations, "--optimize: most points evaluated, the rule's included", 1, 1000);
   add_real(c, "--far-max", o.far_max, "--optimize: farthest Z_far, m (default 4 times the rule's); the crop holds it",
@@ -127,6 +128,7 @@ SearchPlan plan_search(const DesignOptions& d, const OptimizeOptions& o) {
   p.base.seed = o.seed;
   p.base.fft = o.fft;
   p.base.oversample = o.oversample;
+  p.base.tol = o.tol;
   p.threads = o.threads;
   try {
     parse_fft_backend(o.fft);
@@ -178,6 +180,7 @@ nlohmann::json search_json(const SearchPlan& p) {
           {"seeds", {p.base.seed, last_seed}},
           {"fft", p.base.fft},
           {"oversample", p.base.oversample},
+          {"tol_m", p.base.tol},
           {"detector_px", p.detector_px}};
 }
 

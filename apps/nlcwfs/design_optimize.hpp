@@ -27,13 +27,14 @@ struct OptimizeOptions {
   std::uint64_t seed = 1;
   std::string fft = kDefaultFft;
   int oversample = 4;
+  double tol = GsConfig::kDefaultTol;  // m: the GS loop's stop, as the other commands' --tol
   int threads = 1;
   int evaluations = 32;
   double far_max = 0;  // m; 0 (not given): 4 times the rule's Z_far
 };
 
 // --optimize and the search's flags: --screens, --seed, --fft, --oversample,
-// --threads, --evaluations, --far-max (the shared flags' kinds and ranges).
+// --tol, --threads, --evaluations, --far-max (the shared flags' kinds and ranges).
 void add_optimize_flags(CLI::App* c, OptimizeOptions& o);
 
 // The search's flags need --optimize: throws naming the first one given

@@ -8,6 +8,10 @@
 namespace nlcwfs::app {
 
 bool scores_lower(const TrialScore& a, const TrialScore& b) {
+  // Converged screens first: a plane set where a screen runs to the loop
+  // cap sits at the failing edge Z_near -> Z_far (docs/results.md,
+  // "design --optimize"), however low its mean sigma.
+  if (a.converged != b.converged) return a.converged > b.converged;
   if (a.rms_wfe_nm != b.rms_wfe_nm) return a.rms_wfe_nm < b.rms_wfe_nm;
   return a.iterations < b.iterations;
 }

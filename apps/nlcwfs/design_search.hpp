@@ -43,7 +43,8 @@ struct Trial {
   TrialScore score;
 };
 
-// a scores lower than b: lower mean WFE, or equal and fewer loops.
+// a scores lower than b: more screens converged, else lower mean WFE, else
+// fewer loops.
 bool scores_lower(const TrialScore& a, const TrialScore& b);
 
 // rule 2^(k/4), computed as rule 2^(k mod 4 / 4) scaled by a power of two,

@@ -53,7 +53,10 @@ TEST_F(DesignOptimize, StartsAtTheRuleAndChoosesTheLowestPointTried) {
     EXPECT_TRUE(on_lattice(zn, tried[0]["z_near_m"]) && on_lattice(zf, tried[0]["z_far_m"])) << "point " << i;
     EXPECT_EQ(t["screens"], 1);
     const double w = t["rms_wfe_nm"], wl = tried[lowest]["rms_wfe_nm"];
-    if (w < wl || (w == wl && t["iterations"].get<double>() < tried[lowest]["iterations"].get<double>())) lowest = i;
+    const int c = t["converged"], cl = tried[lowest]["converged"];
+    if (c > cl || (c == cl && (w < wl || (w == wl && t["iterations"].get<double>() <
+                                                          tried[lowest]["iterations"].get<double>()))))
+      lowest = i;
     for (std::size_t k = 0; k < i; ++k)
       EXPECT_FALSE(t["z_near_m"] == tried[k]["z_near_m"] && t["z_far_m"] == tried[k]["z_far_m"])
           << "point " << i << " repeats point " << k;
@@ -101,8 +104,9 @@ TEST_F(DesignOptimize, StopsAtItsBudget) {
 
 TEST_F(DesignOptimize, SameOutputAtOneAndTwoThreads) {
   for (const std::vector<std::string>& more : {std::vector<std::string>{"--json"}, std::vector<std::string>{}}) {
-    // Two screens, so the two workers share each point's screens; 10 points, into the finer step.
-    const std::vector<std::string> two{"--screens", "2", "--evaluations", "10"};
+    // Two screens, so the two workers share each point's screens; 10 points, into the finer step
+    // (at tol 1 nm: at the default 4 nm this search spends the 10 in the first step).
+    const std::vector<std::string> two{"--screens", "2", "--evaluations", "10", "--tol", "1e-9"};
     const Result a = ok(kSmall + more + two + std::vector<std::string>{"--threads", "1"});
     const Result b = ok(kSmall + more + two + std::vector<std::string>{"--threads", "2"});
     EXPECT_TRUE(contains(a.out, more.empty() ? "x1.1892" : "1.189207")) << a.out;  // it reached the finer step
@@ -117,6 +121,16 @@ TEST_F(DesignOptimize, FarBoundSetsTheCrop) {
   EXPECT_EQ(j["search"]["detector_px"], 54);
 }
 
+TEST_F(DesignOptimize, TolReachesEveryPoint) {
+  const std::vector<std::string> one{"--evaluations", "1", "--json"};
+  const json loose = json::parse(ok(kSmall + one).out);
+  const json tight = json::parse(ok(kSmall + one + std::vector<std::string>{"--tol", "1e-10"}).out);
+  EXPECT_EQ(loose["search"]["tol_m"], 4e-9);  // the GS loop's default
+  EXPECT_EQ(tight["search"]["tol_m"], 1e-10);
+  // A tighter stop runs more loops on the same screens.
+  EXPECT_GT(tight["rule"]["iterations"].get<double>(), loose["rule"]["iterations"].get<double>());
+}
+
 TEST_F(DesignOptimize, RefusesBadFlags) {
   expect_bad(kSmall + std::vector<std::string>{"--screens", "0"}, {"--screens"});
   expect_bad(kSmall + std::vector<std::string>{"--evaluations", "0"}, {"--evaluations"});
@@ -127,6 +141,8 @@ TEST_F(DesignOptimize, RefusesBadFlags) {
   expect_bad(kSmall + std::vector<std::string>{"--far-max", "-5"}, {"--far-max"});
   expect_bad({"design", "--dr0", "4", "--screens", "2"}, {"--screens", "only with --optimize"});
   expect_bad({"design", "--threads", "2"}, {"--threads", "only with --optimize"});
+  expect_bad({"design", "--tol", "1e-9"}, {"--tol", "only with --optimize"});
+  expect_bad(kSmall + std::vector<std::string>{"--tol", "-1"}, {"--tol"});
   expect_bad({"design", "--optimize", "--dr0", "0"}, {"--dr0"});
 }
 
