@@ -26,15 +26,6 @@ const char* const kSearchFlags[] = {"--screens", "--seed",        "--fft",     "
 // this: the default map of study zmap (docs/usage.md, "study zmap").
 constexpr double kBoxFactor = 4.0;
 
-DesignInput design_input(const SensorOptions& o) {
-  DesignInput in;
-  in.diameter = o.diameter;
-  in.wavelength = o.wavelength;
-  in.d_r0 = o.d_r0;
-  in.px_per_r0 = o.px_per_r0;
-  return in;
-}
-
 // The four planes of a point, in the design's loop order (model/design.hpp).
 std::vector<double> loop_order(double z_near, double z_far) { return {z_far, -z_far, z_near, -z_near}; }
 
@@ -155,7 +146,7 @@ SearchPlan plan_search(const DesignOptions& d, const OptimizeOptions& o) {
                                 " m, where the search starts; allowed: --far-max >= " + number_text(rule.z_far));
   // The crop and the widest grid hold the farthest plane: refuse it here, named, rather than as a plane list.
   // The smallest grid, as study_grid.hpp sizes a point's (grid_needed would round it to a power of two).
-  const double need = grid_minimum(rule, design_input(p.base), b.z_far_hi);
+  const double need = grid_minimum(rule, p.base.design_input(), b.z_far_hi);
   if (!(need <= kMaxGrid))
     throw std::invalid_argument(far_label + ": planes there need a grid of n >= " + number_text(need) + " px at dx = " +
                                 number_text(rule.dx) + " m; allowed: n <= " + std::to_string(kMaxGrid) +
@@ -204,7 +195,7 @@ nlohmann::json run_search(const SearchPlan& p, const std::function<void(const nl
   j["gain_percent"] = 100.0 * (rule.score.rms_wfe_nm - best.score.rms_wfe_nm) / rule.score.rms_wfe_nm;
   j["ended"] = r.budget_spent ? "budget spent" : "the finest step found nothing lower";
   // The chosen planes as the design calculator would size them (model/design.hpp).
-  const DesignInput in = design_input(p.base);
+  const DesignInput in = p.base.design_input();
   Design d = design_sensor(in);
   d.z_near = best.z_near;
   d.z_far = best.z_far;

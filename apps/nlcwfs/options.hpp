@@ -66,6 +66,7 @@ struct SensorOptions {
   double l0 = 0.0;
 
   // Everything the options build, validated.
+  DesignInput design_input() const;  // the optics flags, unchecked (design() checks them)
   Design design() const;
   SensorSetup setup() const;
   GsConfig gs() const;

@@ -21,15 +21,6 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
 }
 
-DesignInput design_input(const SensorOptions& o) {
-  DesignInput in;
-  in.diameter = o.diameter;
-  in.wavelength = o.wavelength;
-  in.d_r0 = o.d_r0;
-  in.px_per_r0 = o.px_per_r0;
-  return in;
-}
-
 std::string optics(const SensorOptions& o) {
   return flag_value("--diameter", o.diameter) + ", " + flag_value("--wavelength", o.wavelength) + ", " +
          flag_value("--dr0", o.d_r0) + ", " + flag_value("--px-per-r0", o.px_per_r0);
@@ -45,6 +36,15 @@ void require_length(double v, const std::string& from, const std::string& what) 
 std::string plane_label(std::size_t k) { return flag_label("--planes") + " item " + std::to_string(k + 1); }
 
 }  // namespace
+
+DesignInput SensorOptions::design_input() const {
+  DesignInput in;
+  in.diameter = diameter;
+  in.wavelength = wavelength;
+  in.d_r0 = d_r0;
+  in.px_per_r0 = px_per_r0;
+  return in;
+}
 
 Design SensorOptions::design() const {
   const double r0 = diameter / d_r0;
@@ -65,7 +65,7 @@ Design SensorOptions::design() const {
   require(pupil_px >= 2.0, flag_value("--dr0", d_r0) + ", " + flag_value("--px-per-r0", px_per_r0) +
                                ": the pupil is " + number_text(pupil_px) +
                                " px across; allowed: dr0 x px-per-r0 >= 2");
-  const DesignInput in = design_input(*this);
+  const DesignInput in = design_input();
   Design probe;
   probe.r0 = r0;
   probe.dx = r0 / px_per_r0;
@@ -80,7 +80,7 @@ Design SensorOptions::design() const {
 
 SensorSetup SensorOptions::setup() const {
   const Design d = design();
-  const DesignInput in = design_input(*this);
+  const DesignInput in = design_input();
   const bool own_planes = !planes.empty();
   const std::vector<double> z = own_planes ? parse_number_list(flag_label("--planes"), planes) : d.planes();
   check_plane_values(z, flag_label("--planes"), plane_label);
