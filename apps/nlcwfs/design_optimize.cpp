@@ -26,8 +26,14 @@ const char* const kSearchFlags[] = {"--screens", "--seed",        "--fft",     "
 // this: the default map of study zmap (docs/usage.md, "study zmap").
 constexpr double kBoxFactor = 4.0;
 
-// The four planes of a point, in the design's loop order (model/design.hpp).
-std::vector<double> loop_order(double z_near, double z_far) { return {z_far, -z_far, z_near, -z_near}; }
+// The four planes of a point, in the design calculator's loop order
+// (Design::planes(), model/design.hpp): one place states that order.
+std::vector<double> loop_order(double z_near, double z_far) {
+  Design d;
+  d.z_near = z_near;
+  d.z_far = z_far;
+  return d.planes();
+}
 
 SensorOptions point_options(const SearchPlan& p, const std::vector<double>& z) {
   SensorOptions o = p.base;
