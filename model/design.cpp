@@ -85,15 +85,19 @@ static void require_length(const char* name, double v, const DesignInput& in) {
   }
 }
 
-// The planes before the grid: the paper's C D^2/lambda for Z_far, or with
-// the 2 Z_T bound (design.hpp, the rules).
-static Design placed_planes(const DesignInput& in, bool talbot_bound) {
+// The planes before the grid: the paper's Z_T and C D^2/lambda, or with
+// the bounds on both (design.hpp, the rules).
+static Design placed_planes(const DesignInput& in, bool bounded) {
   in.validate();
   Design d;
   d.r0 = in.diameter / in.d_r0;
-  d.z_near = 2.0 * d.r0 * d.r0 / in.wavelength;
+  d.z_talbot = 2.0 * d.r0 * d.r0 / in.wavelength;
+  d.z_near = d.z_talbot;
   d.z_far = in.c_far * in.diameter * in.diameter / in.wavelength;
-  if (talbot_bound) d.z_far = std::max(d.z_far, 2.0 * d.z_near);
+  if (bounded) {
+    d.z_far = std::max(d.z_far, 2.0 * d.z_talbot);
+    d.z_near = std::clamp(d.z_far / kFarOverNear, d.z_talbot, kNearTalbotMax * d.z_talbot);
+  }
   d.dx = d.r0 / in.px_per_r0;
   d.pupil_px = in.diameter / d.dx;
   require_length("r0", d.r0, in);
@@ -124,6 +128,12 @@ Design design_sensor(const DesignInput& in) {
     d.warnings.push_back(s.str());
   }
   return d;
+}
+
+const char* near_rule(const Design& d) {
+  if (d.z_near == d.z_talbot) return "Z_T";
+  if (d.z_near == kNearTalbotMax * d.z_talbot) return "4 Z_T";
+  return "Z_far/2^(3/2)";
 }
 
 double fresnel_number(double diameter, double wavelength, double z) {

@@ -1,18 +1,22 @@
 // The design calculator: plane distances, sampling and grid for an nlCWFS.
 //
 // Rules (docs/architecture.md, "Physics"; the far-plane bound, docs/results.md,
-// "The design's planes at small D/r0"):
-//   Z_near = Z_T = 2 r0^2 / lambda      (the Talbot distance of period r0)
+// "The design's planes at small D/r0"; the near planes, "The near planes"):
+//   Z_T    = 2 r0^2 / lambda                       (the Talbot distance of period r0)
 //   Z_far  = max(C D^2 / lambda, 2 Z_T), C = 0.106
+//   Z_near = Z_far / 2^(3/2), kept within [Z_T, 4 Z_T]
 // The paper's C D^2/lambda is a lower bound on Z_far. The far planes sense
 // scales coarser than the near planes: the Fresnel scale sqrt(lambda z) is
 // sqrt(2) r0 at Z_T and 2 r0 at 2 Z_T, so Z_far >= 2 Z_T keeps the far planes
 // an octave of Fresnel scale beyond the near ones. It binds only below
 // D/r0 = sqrt(4 / C) = 6.14 (at D/r0 = 4 C D^2/lambda = 49.8 km < Z_T = 58.7
-// km, the inversion it removes); at D/r0 = 8 and above the planes are the
-// paper's. Z_far > Z_near for every input. The detector bounds Z_far from
-// above: the crop and grid below are sized for the chosen Z_far, never the
-// reverse.
+// km, the inversion it removes). The Z-maps put the best near planes at
+// Z_far / 2.6 to Z_far / 3.4, never inside Z_T, and at D/r0 = 16 at 4 Z_T,
+// the farthest measured: Z_far / 2^(3/2) is within that band, a Fresnel
+// scale 2^(3/4) finer than the far planes'. So Z_near = Z_T up to D/r0 = 7.3,
+// Z_far / 2^(3/2) (17.6 km) from there to 14.6, and 4 Z_T beyond; Z_far >
+// Z_near for every input. The detector bounds Z_far from above: the crop
+// and grid below are sized for the chosen Z_far, never the reverse.
 // Distances scale between instruments at equal Fresnel number D^2/(lambda z).
 // Sampling: dx = r0 / px_per_r0 at the detector (1:1 with the pupil).
 // Grid: the far-plane beam, D + 2 lambda Z_far / r0 wide (pupil plus the spread
@@ -39,6 +43,7 @@ struct DesignInput {
 
 struct Design {
   double r0 = 0;          // m
+  double z_talbot = 0;    // Z_T = 2 r0^2 / lambda, m
   double z_near = 0;      // m
   double z_far = 0;       // m
   double dx = 0;          // m, detector (= reconstruction grid) pitch
@@ -55,9 +60,16 @@ struct Design {
   std::vector<double> planes() const;
 };
 
+// Z_near's place against Z_far and the bounds on it (the rules above).
+constexpr double kFarOverNear = 2.8284271247461903;  // 2^(3/2)
+constexpr double kNearTalbotMax = 4.0;               // Z_near <= 4 Z_T
+
 Design design_sensor(const DesignInput& in);
 
-// The paper's rule as printed, Z_far = C D^2 / lambda without the 2 Z_T bound,
+// Which of the rules above set d's Z_near: "Z_T", "Z_far/2^(3/2)" or "4 Z_T".
+const char* near_rule(const Design& d);
+
+// The paper's rule as printed, Z_near = Z_T and Z_far = C D^2 / lambda without the bounds,
 // grid and crop sized for that Z_far: the calculator before the bound, whose
 // planes are inverted below D/r0 = 4.35. Not a design: it is kept for the
 // hardware tables' N = 32 configuration at D/r0 = 4 (default_dr4,

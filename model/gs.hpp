@@ -29,10 +29,11 @@ struct GsConfig {
   // "What became default, and what did not"). In the kernel it is the Q1.16
   // word KernelConfig::relax_word(kDefaultRelax).
   static constexpr double kDefaultRelax = 1.2;
-  // The default stopping tolerance, m (docs/results.md, "The stopping rule":
-  // 4 nm meets every target 1 nm meets, in about 2 loops fewer). In the
-  // kernel it is the tol_sq_n word hls::TableSpec derives from tol_m.
-  static constexpr double kDefaultTol = 4e-9;
+  // The default stopping tolerance, m (docs/results.md, "The stopping rule"
+  // and "The near planes": 6 nm with the design's near planes keeps the
+  // default configuration's WFE and convergence targets in fewer loops than
+  // 4 nm). In the kernel it is the tol_sq_n word hls::TableSpec derives from tol_m.
+  static constexpr double kDefaultTol = 6e-9;
 
   double tol = kDefaultTol;  // RMS wavefront change between loops that ends the loop, m
   int max_iter = 20;

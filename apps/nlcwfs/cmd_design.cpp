@@ -27,8 +27,10 @@ void run_design(const DesignOptions& o) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("nlCWFS design  D = %g m, lambda = %g m, D/r0 = %g (r0 = %g m)\n", o.diameter, o.wavelength, o.d_r0, r0);
-    std::printf("  Z_near = 2 r0^2/lambda   %12.1f m   Fresnel number %.4g\n", z_near,
-                j["fresnel_near"].get<double>());
+    // Z_near = Z_far / 2^(3/2) within [Z_T, 4 Z_T] (model/design.hpp): name the rule that set it.
+    std::printf("  Z_T    = 2 r0^2/lambda   %12.1f m\n", j["z_talbot_m"].get<double>());
+    std::printf("  Z_near = %-16s%12.1f m   Fresnel number %.4g\n", j["z_near_rule"].get<std::string>().c_str(),
+                z_near, j["fresnel_near"].get<double>());
     // Z_far = max(C D^2/lambda, 2 Z_T) (model/design.hpp): name the bound that set it.
     std::printf("  Z_far  = %-16s%12.1f m   Fresnel number %.4g   (0.106 D^2/lambda = %.1f m, 2 Z_T = %.1f m)\n",
                 j["z_far_rule"] == "2 Z_T" ? "2 Z_T" : "0.106 D^2/lambda", z_far, j["fresnel_far"].get<double>(),
@@ -71,7 +73,7 @@ void run_optimize(const DesignOptions& o, const OptimizeOptions& opt) {
     std::printf("nlCWFS design --optimize  D = %g m, lambda = %g m, D/r0 = %g (r0 = %g m)\n", o.diameter,
                 o.wavelength, o.d_r0, report["r0_m"].get<double>());
     std::printf("  search: the symmetric four planes (+Zf, -Zf, +Zn, -Zn), from the rule's; steps x2^(1/2), then x2^(1/4)\n");
-    std::printf("  Z_near from %.3f km (Z_T/4), Z_far %.3f-%.3f km (from C D^2/lambda or Z_far/4, to 4 Z_far or "
+    std::printf("  Z_near from %.3f km (the rule's Z_near/4), Z_far %.3f-%.3f km (from C D^2/lambda or Z_far/4, to 4 Z_far or "
                 "--far-max), Z_near < Z_far\n",
                 search["z_near_range_m"][0].get<double>() / 1e3, search["z_far_range_m"][0].get<double>() / 1e3,
                 search["z_far_range_m"][1].get<double>() / 1e3);

@@ -32,10 +32,12 @@ nlohmann::json design_report(const DesignOptions& o) {
   j["wavelength_m"] = o.wavelength;
   j["d_r0"] = o.d_r0;
   j["r0_m"] = d.r0;
+  j["z_talbot_m"] = d.z_talbot;
   j["z_near_m"] = d.z_near;
+  j["z_near_rule"] = near_rule(d);
   j["z_far_m"] = d.z_far;
   // Z_far's two lower bounds and the one that set it (model/design.hpp).
-  const double paper = DesignInput{}.c_far * o.diameter * o.diameter / o.wavelength, talbot = 2.0 * d.z_near;
+  const double paper = DesignInput{}.c_far * o.diameter * o.diameter / o.wavelength, talbot = 2.0 * d.z_talbot;
   j["z_far_paper_m"] = paper;
   j["z_far_talbot_m"] = talbot;
   j["z_far_rule"] = talbot > paper ? "2 Z_T" : "C D^2/lambda";

@@ -52,7 +52,7 @@ Design SensorOptions::design() const {
   require_length(2.0 * r0 * r0 / wavelength,
                  flag_value("--diameter", diameter) + ", " + flag_value("--dr0", d_r0) + ", " +
                      flag_value("--wavelength", wavelength),
-                 "Z_near = 2 r0^2/lambda");
+                 "Z_T = 2 r0^2/lambda");
   require_length(0.106 * diameter * diameter / wavelength,
                  flag_value("--diameter", diameter) + ", " + flag_value("--wavelength", wavelength),
                  "Z_far = 0.106 D^2/lambda");

@@ -7,7 +7,7 @@
 // D/r0 = 8 (N = 128, the default reconstruction), and D/r0 = 4 at N = 32 with
 // the paper's rule as printed (paper_rule_design: the N = 32 RTL tops' size;
 // the design's own D/r0 = 4 grid is 64), four symmetric planes, default
-// widths (hls/params.hpp), tol 4 nm (GsConfig::kDefaultTol), 20 loops. Any
+// widths (hls/params.hpp), tol 6 nm (GsConfig::kDefaultTol), 20 loops. Any
 // other setup gets its tables at run time from the same generate_tables().
 // Also the twiddle tables alone for every N from 32 to 512 at 18-bit
 // coefficients (n<N>_c18_twiddle.mem), for RTL builds at any size.

@@ -32,8 +32,9 @@ namespace {
 
 // The built-in default (README): D = 0.5 m, 532 nm, D/r0 = 8, 4 px per r0.
 constexpr double kD = 0.5, kLambda = 532e-9, kR0 = kD / 8.0;
-constexpr double kZNear = 2.0 * kR0 * kR0 / kLambda;  // 14685.15 m
+constexpr double kZT = 2.0 * kR0 * kR0 / kLambda;    // 14685.15 m, the Talbot distance of r0
 constexpr double kZFar = 0.106 * kD * kD / kLambda;   // 49812.03 m
+constexpr double kZNear = kZFar / 2.8284271247461903;  // Z_far / 2^(3/2) = 17611.21 m (model/design.hpp)
 
 // Fast settings for commands that simulate and reconstruct.
 const std::vector<std::string> kFast{"--oversample", "1", "--max-iter", "5"};
@@ -294,7 +295,9 @@ TEST_F(Cli, DesignJsonGivesTheDefaultDesign) {
   const Result r = ok({"design", "--json"});
   const json j = json::parse(r.out);
   EXPECT_NEAR(j.at("z_near_m").get<double>(), kZNear, 1e-9 * kZNear);
-  EXPECT_NEAR(j.at("z_near_m").get<double>(), 14685.15, 0.01);
+  EXPECT_NEAR(j.at("z_near_m").get<double>(), 17611.21, 0.01);
+  EXPECT_EQ(j.at("z_near_rule"), "Z_far/2^(3/2)");
+  EXPECT_NEAR(j.at("z_talbot_m").get<double>(), kZT, 1e-9 * kZT);
   EXPECT_NEAR(j.at("z_far_m").get<double>(), kZFar, 1e-9 * kZFar);
   EXPECT_NEAR(j.at("z_far_m").get<double>(), 49812.03, 0.01);
   EXPECT_DOUBLE_EQ(j.at("dx_m").get<double>(), 0.015625);
@@ -313,14 +316,19 @@ TEST_F(Cli, DesignJsonGivesTheDefaultDesign) {
     }
   EXPECT_TRUE(found) << "no D = 1 m row in " << j.at("conversion").dump();
 
-  // Z_near = 2 r0^2 / lambda: twice D/r0, a quarter of the distance.
+  // Z_T = 2 r0^2 / lambda: twice D/r0, a quarter of the distance, and at
+  // D/r0 = 16 Z_near is capped at 4 Z_T, the default's Z_T again.
   const json j16 = json::parse(ok({"design", "--json", "--dr0", "16"}).out);
-  EXPECT_NEAR(j16.at("z_near_m").get<double>(), kZNear / 4.0, 1e-6);
+  EXPECT_NEAR(j16.at("z_talbot_m").get<double>(), kZT / 4.0, 1e-6);
+  EXPECT_NEAR(j16.at("z_near_m").get<double>(), kZT, 1e-6);
+  EXPECT_EQ(j16.at("z_near_rule"), "4 Z_T");
   EXPECT_NEAR(j16.at("z_far_m").get<double>(), kZFar, 1e-6);
 
   // The text form prints the same figures.
   const Result t = ok({"design"});
   EXPECT_TRUE(contains(t.out, "14685.2")) << t.out;
+  EXPECT_TRUE(contains(t.out, "Z_near = Z_far/2^(3/2)")) << t.out;
+  EXPECT_TRUE(contains(t.out, "17611.2")) << t.out;
   EXPECT_TRUE(contains(t.out, "49812.0")) << t.out;
   EXPECT_TRUE(contains(t.out, "N = 128")) << t.out;
 }

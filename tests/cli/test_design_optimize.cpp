@@ -125,7 +125,7 @@ TEST_F(DesignOptimize, TolReachesEveryPoint) {
   const std::vector<std::string> one{"--evaluations", "1", "--json"};
   const json loose = json::parse(ok(kSmall + one).out);
   const json tight = json::parse(ok(kSmall + one + std::vector<std::string>{"--tol", "1e-10"}).out);
-  EXPECT_EQ(loose["search"]["tol_m"], 4e-9);  // the GS loop's default
+  EXPECT_EQ(loose["search"]["tol_m"], 6e-9);  // the GS loop's default
   EXPECT_EQ(tight["search"]["tol_m"], 1e-10);
   // A tighter stop runs more loops on the same screens.
   EXPECT_GT(tight["rule"]["iterations"].get<double>(), loose["rule"]["iterations"].get<double>());

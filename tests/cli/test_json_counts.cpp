@@ -39,8 +39,8 @@ TEST_F(JsonCounts, NotConvergedAndUnwrapFailuresAreCounted) {
               m["unwrap_failures"].get<int>());
   // The counts are of failing screens, not of screens: at D/r0 = 4 with the
   // plain loop in the paper's plane order (the opt-out of the default
-  // method), screen 0 (seed 1) converges in 8 loops (its change falls from
-  // 5.7 to 3.7 nm, below the default 4 nm; 11 loops at the old 1 nm) and
+  // method), screen 0 (seed 1) converges in 7 loops (its change falls from
+  // 7.1 to 5.7 nm, below the default 6 nm; 8 loops at 4 nm, 11 at 1 nm) and
   // screen 1 (seed 2) stagnates, its change never below 6.8 nm in 20 loops;
   // both unwrap.
   const json g = json::parse(ok({"reconstruct", "--oversample", "1", "--screens", "2", "--dr0", "4",
@@ -50,7 +50,7 @@ TEST_F(JsonCounts, NotConvergedAndUnwrapFailuresAreCounted) {
                                  .out);
   EXPECT_EQ(g["not_converged"].get<int>(), 1) << g.dump();
   EXPECT_EQ(g["unwrap_failures"].get<int>(), 0) << g.dump();
-  EXPECT_EQ(g["per_screen"][0]["iterations"], 8) << g.dump();
+  EXPECT_EQ(g["per_screen"][0]["iterations"], 7) << g.dump();
   // The default method converges on both (issue 9; docs/results.md).
   const json d = json::parse(ok({"reconstruct", "--oversample", "1", "--screens", "2", "--dr0", "4", "--out",
                                  "default", "--json"})

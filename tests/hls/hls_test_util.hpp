@@ -23,13 +23,14 @@ struct Case {
   double r0 = 0;
 };
 
-// The paper's rule (model/design.hpp, paper_rule_design) at D/r0, 4 px per r0,
-// symmetric four planes: the design's sensor at D/r0 >= 6.14, and at D/r0 = 4
-// the N = 32 hardware configuration these tests and the N = 32 RTL tops share.
+// The built-in tables' sensors (hls/gen/nlcwfs_gen_tables.cpp), 4 px per r0,
+// symmetric four planes: at D/r0 = 4 the N = 32 hardware configuration these
+// tests and the N = 32 RTL tops share (the paper's rule as printed,
+// model/design.hpp, paper_rule_design), at any other D/r0 the design's sensor.
 inline SensorSetup design_setup(double d_r0, double* r0 = nullptr) {
   DesignInput in;
   in.d_r0 = d_r0;
-  const Design d = paper_rule_design(in);
+  const Design d = d_r0 == 4.0 ? paper_rule_design(in) : design_sensor(in);
   if (r0) *r0 = d.r0;
   return sensor_from_design(d, in);
 }

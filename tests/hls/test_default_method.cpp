@@ -2,7 +2,7 @@
 // became default, and what did not"): the double model's GsConfig, the
 // design calculator's plane list, the host's kernel config and instance, the
 // synthesis top and the RTL top's parameter default; and so is the stopping
-// tolerance, 4 nm (docs/results.md, "The stopping rule"). And the opt-out
+// tolerance, 6 nm (docs/results.md, "The stopping rule"). And the opt-out
 // (GsConfig::plain_loop()) runs the plain kernel, bit for bit and clock for
 // clock, as before the method became the default.
 #include <gtest/gtest.h>
@@ -40,14 +40,14 @@ TEST(DefaultMethod, DoubleModelDefaultsArePupilAmplitudeAndRelax) {
   EXPECT_EQ(plain.variant_in_use(), "");
 }
 
-TEST(DefaultMethod, ToleranceIsFourNanometresInEveryLayer) {
-  EXPECT_EQ(GsConfig::kDefaultTol, 4e-9);
+TEST(DefaultMethod, ToleranceIsSixNanometresInEveryLayer) {
+  EXPECT_EQ(GsConfig::kDefaultTol, 6e-9);
   EXPECT_EQ(GsConfig().tol, GsConfig::kDefaultTol);
   EXPECT_EQ(GsConfig::plain_loop().tol, GsConfig::kDefaultTol) << "the plain loop is a method, not a stop";
   EXPECT_EQ(TableSpec().tol_m, GsConfig::kDefaultTol);
-  // The default tables' word, compiled in: ceil((4 nm / 532 nm 2^16)^2 797
-  // pupil pixels) = ceil(492.752^2 797); 1 nm gave 12094695.
-  EXPECT_EQ(generated::default_dr8::kTolSqN, 193515119u);
+  // The default tables' word, compiled in: ceil((6 nm / 532 nm 2^16)^2 797
+  // pupil pixels) = ceil(739.128^2 797); 4 nm gave 193515119, 1 nm 12094695.
+  EXPECT_EQ(generated::default_dr8::kTolSqN, 435409018u);
   // The host's, made at run time for the same setup, is the same word.
   const TableWords t = host_tables(test::design_setup(8.0), GsConfig(), FixedWidths());
   EXPECT_EQ(t.config.n_pupil, 797);

@@ -89,6 +89,10 @@ TEST(HlsVariants, HostRunsPupampRelaxWithinMargin) {
   GsConfig cfg;
   cfg.pupil_amplitude = true;
   cfg.amplitude_relax = 1.3;
+  // At K = 1 the loop reaches 0.4-2 nm, below the default stop (6 nm of
+  // change a loop), so the engines are compared where both have converged:
+  // at 6 nm seed 2 stops mid-descent in both, 0.54 nm double, 1.13 fixed.
+  cfg.tol = 1e-9;
   double sum_d = 0, sum_f = 0;
   const int screens = 6;
   for (int seed = 1; seed <= screens; ++seed) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "model/design.hpp"
@@ -14,8 +15,10 @@ TEST(Design, DefaultTelescope) {
   DesignInput in;  // D = 0.5 m, 532 nm, D/r0 = 8, 4 px per r0
   const Design d = design_sensor(in);
   EXPECT_DOUBLE_EQ(d.r0, 0.0625);
-  EXPECT_NEAR(d.z_near, 2 * 0.0625 * 0.0625 / 532e-9, 1e-6);  // 14 685.5 m
-  EXPECT_NEAR(d.z_far, 0.106 * 0.25 / 532e-9, 1e-6);         // 49 812.0 m
+  EXPECT_NEAR(d.z_talbot, 2 * 0.0625 * 0.0625 / 532e-9, 1e-6);  // 14 685.2 m
+  EXPECT_NEAR(d.z_far, 0.106 * 0.25 / 532e-9, 1e-6);           // 49 812.0 m
+  EXPECT_NEAR(d.z_near, 49812.030075 / std::pow(2.0, 1.5), 1e-3);  // 17 611.3 m
+  EXPECT_STREQ(near_rule(d), "Z_far/2^(3/2)");
   EXPECT_DOUBLE_EQ(d.dx, 0.015625);
   EXPECT_DOUBLE_EQ(d.pupil_px, 32.0);
   // Far beam 0.5 + 2 * 532e-9 * 49812 / 0.0625 = 1.348 m = 86.3 px -> 88 (even).
@@ -43,6 +46,8 @@ TEST(Design, FarPlanesBeyondNearFromDr0Two) {
     EXPECT_LT(d.z_near, d.z_far) << "D/r0 = " << dr0;
     EXPECT_GE(d.z_far, 0.106 * 0.25 / 532e-9 * (1 - 1e-15)) << "D/r0 = " << dr0;  // the paper's lower bound
     EXPECT_GE(d.z_far, 2.0 * d.z_near) << "D/r0 = " << dr0;
+    EXPECT_GE(d.z_near, d.z_talbot) << "D/r0 = " << dr0;
+    EXPECT_LE(d.z_near, 4.0 * d.z_talbot) << "D/r0 = " << dr0;
     EXPECT_LE(grid_minimum(d, in, d.z_far), d.n) << "D/r0 = " << dr0;
     EXPECT_GE(d.detector_px * d.dx, d.far_beam_m) << "D/r0 = " << dr0;
     EXPECT_LE(d.detector_px, d.n) << "D/r0 = " << dr0;
@@ -80,23 +85,47 @@ TEST(Design, Dr0Two) {
   EXPECT_EQ(d.n, 64);
 }
 
-// The 2 Z_T bound binds below D/r0 = sqrt(4 / C) = 6.14 only; from there the
-// design is the paper's rule, D/r0 = 8 (the default configuration) included.
-TEST(Design, PaperRuleFromDr0SixPointTwo) {
+// The 2 Z_T bound binds below D/r0 = sqrt(4 / C) = 6.14 only; from there
+// Z_far, the grid and the crop are the paper's rule, D/r0 = 8 (the default
+// configuration) included.
+TEST(Design, PapersFarPlaneFromDr0SixPointTwo) {
   for (double dr0 : {6.2, 8.0, 16.0, 32.0, 64.0}) {
     DesignInput in;
     in.d_r0 = dr0;
     const Design d = design_sensor(in), p = paper_rule_design(in);
     EXPECT_EQ(d.z_far, 0.106 * 0.5 * 0.5 / 532e-9) << dr0;
     EXPECT_EQ(d.z_far, p.z_far) << dr0;
-    EXPECT_EQ(d.z_near, p.z_near) << dr0;
+    EXPECT_EQ(d.z_talbot, p.z_near) << dr0;
     EXPECT_EQ(d.n, p.n) << dr0;
     EXPECT_EQ(d.detector_px, p.detector_px) << dr0;
     EXPECT_EQ(d.far_beam_m, p.far_beam_m) << dr0;
   }
   DesignInput in;
   in.d_r0 = 6.1;
-  EXPECT_EQ(design_sensor(in).z_far, 2 * design_sensor(in).z_near);
+  EXPECT_EQ(design_sensor(in).z_far, 2 * design_sensor(in).z_talbot);
+}
+
+// Z_near = Z_far / 2^(3/2) within [Z_T, 4 Z_T]: Z_T up to D/r0 = 7.3 (where
+// Z_far / 2^(3/2) = 17.6 km reaches Z_T), 4 Z_T from D/r0 = 14.6 (where 4 Z_T
+// falls to 17.6 km), Z_far / 2^(3/2) between.
+TEST(Design, NearPlaneRuleAndItsBounds) {
+  const double zf = 0.106 * 0.5 * 0.5 / 532e-9, between = zf / std::pow(2.0, 1.5);
+  struct Row {
+    double dr0;
+    const char* rule;
+  };
+  for (const Row r : {Row{2, "Z_T"}, Row{4, "Z_T"}, Row{6.2, "Z_T"}, Row{7.25, "Z_T"}, Row{7.375, "Z_far/2^(3/2)"},
+                      Row{8, "Z_far/2^(3/2)"}, Row{14.5, "Z_far/2^(3/2)"}, Row{14.75, "4 Z_T"}, Row{16, "4 Z_T"},
+                      Row{64, "4 Z_T"}}) {
+    DesignInput in;
+    in.d_r0 = r.dr0;
+    const Design d = design_sensor(in);
+    const double zt = 2 * (0.5 / r.dr0) * (0.5 / r.dr0) / 532e-9;
+    EXPECT_DOUBLE_EQ(d.z_talbot, zt) << r.dr0;
+    EXPECT_STREQ(near_rule(d), r.rule) << r.dr0;
+    const double want = std::string(r.rule) == "Z_T" ? zt : std::string(r.rule) == "4 Z_T" ? 4 * zt : between;
+    EXPECT_DOUBLE_EQ(d.z_near, want) << r.dr0;
+  }
 }
 
 // The N = 32 hardware configuration (hls/gen/nlcwfs_gen_tables.cpp,
