@@ -121,17 +121,18 @@ int main(int argc, char** argv) {
   // Defaults: the fixed engine's mean loops of docs/results.md (100 screens
   // from seed 501, K = 4): the plain loop in the paper's order 0123 at
   // tol 1 nm ("The plane order on both engines"), and the default method
-  // 3210,pupamp,relax=1.2 at its tol 4 nm ("The stopping rule").
+  // 3210,pupamp,relax=1.2 at its tol 6 nm on the design's planes ("The
+  // near planes": default 49.8 / 17.6 km, the paper's 180 / 47 km).
   // The third column is the loop cap (20, the default max_iter): the
   // latency of a frame that does not converge, the worst case.
   const Row plain[3] = {{"default", arg(argc, argv, 1, 14.22)}, {"paper", arg(argc, argv, 2, 9.90)}, {"20 loops", 20}};
   const Row variant[3] = {
-      {"default", arg(argc, argv, 3, 7.42)}, {"paper", arg(argc, argv, 4, 4.84)}, {"20 loops", 20}};
+      {"default", arg(argc, argv, 3, 6.92)}, {"paper", arg(argc, argv, 4, 4.39)}, {"20 loops", 20}};
   std::printf("N 128, P 4, %.0f MHz; loops: plain %.2f (default) / %.2f (paper's planes), "
               "variant units %.2f / %.2f\n",
               CycleModel::kClockHz / 1e6, plain[0].loops, plain[1].loops, variant[0].loops, variant[1].loops);
   table<nlcwfs::hls::DefaultParams<128>>("Plain kernel (DefaultParams<128>), GS order 0123, tol 1 nm:", plain);
-  table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method 3210,pupamp,relax=1.2, tol 4 nm:",
+  table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method 3210,pupamp,relax=1.2, tol 6 nm:",
                                          variant);
   target_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
   return 0;
