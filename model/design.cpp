@@ -70,7 +70,9 @@ int next_smooth_size(int v) {
   }
 }
 
-std::vector<double> Design::planes() const { return {z_far, -z_far, z_near, -z_near}; }
+std::vector<double> symmetric_planes(double z_near, double z_far) { return {z_far, -z_far, z_near, -z_near}; }
+
+std::vector<double> Design::planes() const { return symmetric_planes(z_near, z_far); }
 
 // Derived lengths must be finite and normal: an overflow (D = 1e308) or an
 // underflow to 0 would pass for a value and end as a plane at the pupil or a

@@ -66,6 +66,10 @@ constexpr double kNearTalbotMax = 4.0;               // Z_near <= 4 Z_T
 
 Design design_sensor(const DesignInput& in);
 
+// Symmetric four planes at z_near and z_far in the design's loop order,
+// far planes first: +Z_far, -Z_far, +Z_near, -Z_near (Design::planes()).
+std::vector<double> symmetric_planes(double z_near, double z_far);
+
 // Which of the rules above set d's Z_near: "Z_T", "Z_far/2^(3/2)" or "4 Z_T".
 const char* near_rule(const Design& d);
 

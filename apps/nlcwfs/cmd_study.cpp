@@ -78,7 +78,7 @@ nlohmann::json describe(const StudyOptions& o, const std::vector<StudyConfig>& c
   if (o.kind == "zmap") {  // the map's axes, the paper's two rules and the design's cell, for study_zmap_report.hpp
     const ZmapAxes axes = zmap_axes(s, o.znear, o.zfar);
     const Design design = s.design();
-    d["zmap"] = {{"z_near_m", axes.z_near}, {"z_far_m", axes.z_far}, {"talbot_m", design.z_near},
+    d["zmap"] = {{"z_near_m", axes.z_near}, {"z_far_m", axes.z_far}, {"talbot_m", design.z_talbot},
                  {"far_rule_m", DesignInput{}.c_far * s.diameter * s.diameter / s.wavelength},
                  {"c_far", DesignInput{}.c_far}, {"design_m", {design.z_near, design.z_far}}};
   }

@@ -26,15 +26,6 @@ const char* const kSearchFlags[] = {"--screens", "--seed",        "--fft",     "
 // this: the default map of study zmap (docs/usage.md, "study zmap").
 constexpr double kBoxFactor = 4.0;
 
-// The four planes of a point, in the design calculator's loop order
-// (Design::planes(), model/design.hpp): one place states that order.
-std::vector<double> loop_order(double z_near, double z_far) {
-  Design d;
-  d.z_near = z_near;
-  d.z_far = z_far;
-  return d.planes();
-}
-
 SensorOptions point_options(const SearchPlan& p, const std::vector<double>& z) {
   SensorOptions o = p.base;
   o.planes = plane_list(z);
@@ -51,7 +42,7 @@ std::vector<TrialScore> score_points(const SearchPlan& p, const std::vector<Tria
   const std::vector<double> widest{p.box.z_far_hi, -p.box.z_far_hi};
   configs.push_back({"far bound", widest, 0, point_options(p, widest)});
   for (const Trial& t : points) {
-    const std::vector<double> z = loop_order(t.z_near, t.z_far);
+    const std::vector<double> z = symmetric_planes(t.z_near, t.z_far);  // the design's loop order
     configs.push_back({"point", z, 0, point_options(p, z)});
   }
   const std::vector<PreparedConfig> prepared = prepare_configs(configs, p.threads);

@@ -124,7 +124,7 @@ std::vector<StudyConfig> zmap_configs(const SensorOptions& base, const ZmapAxes&
     for (std::size_t n = 0; n < axes.z_near.size(); ++n) {
       const double zn = axes.z_near[n], zf = axes.z_far[f];
       if (zn >= zf) continue;  // the paper's maps leave Z_near >= Z_far empty
-      const std::vector<double> z{-zn, zn, -zf, zf};
+      const std::vector<double> z = symmetric_planes(zn, zf);  // the design's loop order, far planes first
       out.push_back({"Zn " + km_text(zn) + " km, Zf " + km_text(zf) + " km", z, zn, with_planes(base, z, detector_px),
                      int(n), int(f)});
     }

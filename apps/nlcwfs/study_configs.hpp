@@ -33,8 +33,9 @@ std::vector<StudyConfig> placement_configs(const SensorOptions& base, int trials
 // sampling: one configuration per px-per-r0 value of the list.
 std::vector<StudyConfig> sampling_configs(const SensorOptions& base, const std::string& list);
 
-// zmap: the symmetric four planes (-Zn, +Zn, -Zf, +Zf, as placement's) at
-// every cell of the axes with Z_near < Z_far, Z_near fastest.
+// zmap: the symmetric four planes in the design's loop order (+Zf, -Zf,
+// +Zn, -Zn, symmetric_planes in model/design.hpp) at every cell of the axes
+// with Z_near < Z_far, Z_near fastest.
 std::vector<StudyConfig> zmap_configs(const SensorOptions& base, const ZmapAxes& axes);
 
 // fiveplane: the symmetric four (-Zn, +Zn, -Zf, +Zf) first, then the four

@@ -3,7 +3,7 @@
 #   bash docs/figures/make_model_results.sh [build/apps/nlcwfs/nlcwfs] [out-folder]
 # Pictures land in docs/figures/, raw JSON in the out folder (default
 # /tmp/nlcwfs-results). Takes about 25 minutes on the 2-core machine (the
-# D/r0 = 8 Z-map about 8 of them).
+# D/r0 = 8 Z-map, 16 screens in the design's loop order, about 5 of them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 exe=${1:-$root/build/apps/nlcwfs/nlcwfs}
@@ -27,8 +27,7 @@ cp "$out/study_sampling/study.png" "$root/docs/figures/study_sampling.png"
 [ "${SKIP_PLACEMENT:-0}" = 1 ] || cp "$out/study_placement/study.png" "$root/docs/figures/study_placement.png"
 # Z_near x Z_far maps (results.md, "Z_near x Z_far maps").
 for d in 4 8; do
-  screens=$([ $d = 4 ] && echo 16 || echo 8)
-  "$exe" study zmap --dr0 $d --screens $screens --fft fftw --out "$out/study_zmap_dr$d" > "$out/study_zmap_dr$d.txt"
+  "$exe" study zmap --dr0 $d --screens 16 --fft fftw --out "$out/study_zmap_dr$d" > "$out/study_zmap_dr$d.txt"
   cp "$out/study_zmap_dr$d/study_zmap_wfe.png" "$root/docs/figures/study_zmap_dr${d}_wfe.png"
   cp "$out/study_zmap_dr$d/study_zmap_loops.png" "$root/docs/figures/study_zmap_dr${d}_loops.png"
 done

@@ -40,7 +40,9 @@ TEST_F(StudyZmap, SameBytesForOneAndTwoThreadsAndEmptyCellsNotComputed) {
   const nlohmann::json j = nlohmann::json::parse(bytes("t1/study.json"));
   ASSERT_EQ(j["rows"].size(), 6u);
   for (const auto& row : j["rows"]) {
-    const double zn = std::fabs(row["planes_m"][0].get<double>()), zf = std::fabs(row["planes_m"][2].get<double>());
+    // The design's loop order, far planes first: +Zf, -Zf, +Zn, -Zn.
+    const double zf = row["planes_m"][0].get<double>(), zn = row["planes_m"][2].get<double>();
+    EXPECT_EQ(row["planes_m"], nlohmann::json({zf, -zf, zn, -zn})) << row["name"];
     EXPECT_LT(zn, zf) << row["name"];
   }
   const nlohmann::json& z = j["zmap"];
@@ -107,6 +109,16 @@ TEST_F(StudyZmap, BadAxesAreRefusedBeforeAnyOutput) {
   expect_bad(base + std::vector<std::string>{"--znear", "100e3:200e3:2", "--zfar", "10e3:50e3:2"},
              {"every cell has Z_near >= Z_far"});
   EXPECT_FALSE(fs::exists(path("bad.sqlite")));
+}
+
+// The map's Z_T mark is the Talbot distance of r0, 2 r0^2/lambda: at D/r0 = 8
+// not the design's Z_near (Z_far / 2^(3/2), model/design.hpp).
+TEST_F(StudyZmap, TalbotMarkIsTheTalbotDistanceNotTheDesignsNearPlane) {
+  ok({"study", "zmap", "--dr0", "8", "--screens", "1", "--znear", "20e3:20e3:1", "--zfar", "40e3:40e3:1",
+      "--oversample", "1", "--max-iter", "1", "--out", "m8"});
+  const nlohmann::json z = nlohmann::json::parse(bytes("m8/study.json"))["zmap"];
+  EXPECT_DOUBLE_EQ(z["talbot_m"].get<double>(), 2 * 0.0625 * 0.0625 / 532e-9);
+  EXPECT_DOUBLE_EQ(z["design_m"][0].get<double>(), 0.106 * 0.25 / 532e-9 / std::pow(2.0, 1.5));
 }
 
 }  // namespace
