@@ -128,8 +128,17 @@ endfunction()
 
 nlcwfs_rtl_library(nlcwfs_rtl_tops)
 add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
-foreach(top ${NLCWFS_RTL_TOPS} ${NLCWFS_RTL_LANE_TOPS})
+foreach(top ${NLCWFS_RTL_TOPS})
   nlcwfs_rtl_top(nlcwfs_rtl_tops ${top} TRACE)
+endforeach()
+# CI's 4-lane tops keep their waveforms but are built the compile-time way
+# of the other lane counts (below): split functions, a translation unit a
+# file, the run-once code at -O0 (docs/results.md, "CI cost").
+foreach(top ${NLCWFS_RTL_LANE_TOPS})
+  nlcwfs_rtl_top(nlcwfs_rtl_tops ${top} TRACE ARGS --output-split-cfuncs 1000 OPT_SLOW -O0)
+  string(REPLACE ":" ";" parts ${top})
+  list(GET parts 4 suffix)
+  set_property(GLOBAL APPEND PROPERTY NLCWFS_RTL_NO_UNITY Vtop32${suffix})
 endforeach()
 
 # The other lane counts at N = 32 (L = 2, 8, 16, plain and with the GS
