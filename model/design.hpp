@@ -10,10 +10,13 @@
 // sqrt(2) r0 at Z_T and 2 r0 at 2 Z_T, so Z_far >= 2 Z_T keeps the far planes
 // an octave of Fresnel scale beyond the near ones. It binds only below
 // D/r0 = sqrt(4 / C) = 6.14 (at D/r0 = 4 C D^2/lambda = 49.8 km < Z_T = 58.7
-// km, the inversion it removes). The Z-maps put the best near planes at
-// Z_far / 2.6 to Z_far / 3.4, never inside Z_T, and at D/r0 = 16 at 4 Z_T,
-// the farthest measured: Z_far / 2^(3/2) is within that band, a Fresnel
-// scale 2^(3/4) finer than the far planes'. So Z_near = Z_T up to D/r0 = 7.3,
+// km, the inversion it removes). The Z-maps run near planes first put the
+// best near planes at Z_far / 2.6 to Z_far / 3.4, never inside Z_T, and at
+// D/r0 = 16 at 4 Z_T, the farthest measured: Z_far / 2^(3/2) is within that
+// band, a Fresnel scale 2^(3/4) finer than the far planes'; farther out,
+// screens stagnate. In the design's loop order the maps' best cells are at
+// Z_far / 3.5 (D/r0 = 4) and Z_far / 4.9 (D/r0 = 8), these planes 1.6% and
+// 7.6% above them, and at D/r0 = 16 they are the best cell. So Z_near = Z_T up to D/r0 = 7.3,
 // Z_far / 2^(3/2) (17.6 km) from there to 14.6, and 4 Z_T beyond; Z_far >
 // Z_near for every input. The detector bounds Z_far from above: the crop
 // and grid below are sized for the chosen Z_far, never the reverse.

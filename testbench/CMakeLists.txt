@@ -131,14 +131,25 @@ add_dependencies(nlcwfs_rtl_tops nlcwfs_hls_tables)
 foreach(top ${NLCWFS_RTL_TOPS})
   nlcwfs_rtl_top(nlcwfs_rtl_tops ${top} TRACE)
 endforeach()
-# CI's 4-lane tops keep their waveforms but are built the compile-time way
-# of the other lane counts (below): split functions, a translation unit a
-# file, the run-once code at -O0 (docs/results.md, "CI cost").
-foreach(top ${NLCWFS_RTL_LANE_TOPS})
-  nlcwfs_rtl_top(nlcwfs_rtl_tops ${top} TRACE ARGS --output-split-cfuncs 1000 OPT_SLOW -O0)
-  string(REPLACE ":" ";" parts ${top})
+
+# nlcwfs_rtl_split_top(SPEC [TRACE]): the top of SPEC built for compile time
+# (the lane tops, whose generated C++ grows with L): the generated functions
+# split at 1,000 statements (--output-split-cfuncs), every file its own
+# translation unit (no unity build) so a parallel make shares them out, and
+# the run-once setup code (Verilator's "slow" files: reset, initial values)
+# at -O0. docs/results.md, "The lanes in the RTL, cosimulated" and "CI
+# cost", has the compile times.
+function(nlcwfs_rtl_split_top spec)
+  nlcwfs_rtl_top(nlcwfs_rtl_tops ${spec} ${ARGN} ARGS --output-split-cfuncs 1000 OPT_SLOW -O0)
+  string(REPLACE ":" ";" parts ${spec})
+  list(GET parts 0 n)
   list(GET parts 4 suffix)
-  set_property(GLOBAL APPEND PROPERTY NLCWFS_RTL_NO_UNITY Vtop32${suffix})
+  set_property(GLOBAL APPEND PROPERTY NLCWFS_RTL_NO_UNITY Vtop${n}${suffix})
+endfunction()
+
+# CI's 4-lane tops: built split, with their waveforms.
+foreach(top ${NLCWFS_RTL_LANE_TOPS})
+  nlcwfs_rtl_split_top(${top} TRACE)
 endforeach()
 
 # The other lane counts at N = 32 (L = 2, 8, 16, plain and with the GS
@@ -146,24 +157,19 @@ endforeach()
 # at every L (docs/results.md, "The lanes in the RTL, cosimulated"). Off by
 # default: CI covers L = 1 and 4. Their generated C++ grows with L (26 MB
 # at L = 16 without waveforms, its clocked functions up to 9,500 lines), and
-# GCC's time grows faster than a function's size, so these tops are built for
-# compile time: no waveform (--trace-fst would double the code), the
-# generated functions split at 1,000 statements (--output-split-cfuncs),
-# every file its own translation unit (no unity build) so a parallel make
-# shares them out, and the run-once setup code (Verilator's "slow" files:
-# reset, initial values) at -O0. docs/results.md, "The lanes in the RTL,
-# cosimulated", has the compile times.
+# GCC's time grows faster than a function's size, so these tops are built
+# split (nlcwfs_rtl_split_top) and without waveforms (--trace-fst would
+# double the code).
 option(NLCWFS_RTL_ALL_LANES "Also build the N = 32 RTL tops with 2, 8 and 16 lanes (nlcwfs cosim --lanes)" OFF)
 set(NLCWFS_RTL_ALL_LANE_TOPS "32:5:default_dr4:0:l2:2" "32:5:default_dr4:1:l2v:2" "32:5:default_dr4:0:l8:8"
                              "32:5:default_dr4:1:l8v:8" "32:5:default_dr4:0:l16:16" "32:5:default_dr4:1:l16v:16")
 set(NLCWFS_RTL_ALL_LANE_WRAPPERS "")
 if(NLCWFS_RTL_ALL_LANES)
   foreach(top ${NLCWFS_RTL_ALL_LANE_TOPS})
-    nlcwfs_rtl_top(nlcwfs_rtl_tops ${top} ARGS --output-split-cfuncs 1000 OPT_SLOW -O0)
+    nlcwfs_rtl_split_top(${top})
     string(REPLACE ":" ";" parts ${top})
     list(GET parts 4 suffix)
     list(APPEND NLCWFS_RTL_ALL_LANE_WRAPPERS cosim/rtl_n32${suffix}.cpp)
-    set_property(GLOBAL APPEND PROPERTY NLCWFS_RTL_NO_UNITY Vtop32${suffix})
   endforeach()
 endif()
 find_package(ZLIB REQUIRED)  # FST waveforms
