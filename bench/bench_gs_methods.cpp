@@ -14,7 +14,9 @@
 // Method keys (model/gs.hpp, GsConfig): order=3210 (plane indices in loop
 // order), whole (replace_whole_grid), pupamp (pupil_amplitude), relax=R
 // (amplitude_relax), mom=B (momentum), amom=B (momentum_adaptive_max),
-// hb=B (heavy_ball), gsstep (change_of_gs_step); tie: start from the
+// hb=B (heavy_ball), gsstep (change_of_gs_step), start=tilt (start, the
+// centroids' tilt), tol=T (the stopping tolerance in nm; without it 1 nm,
+// bench::kIssue9Tol); tie: start from the
 // transport-of-intensity phase of the near pair (this file, tie_phase).
 // A label alone is the plain loop (GsConfig::plain_loop()).
 #include <algorithm>
@@ -100,6 +102,9 @@ Method parse_method(const std::string& spec, const GsConfig& base) {
     else if (key == "hb") m.gs.heavy_ball = std::stod(val);
     else if (key == "gsstep") m.gs.change_of_gs_step = true;
     else if (key == "tie") m.tie = true;
+    else if (key == "start" && (val == "tilt" || val == "flat"))
+      m.gs.start = val == "tilt" ? GsStart::centroid_tilt : GsStart::flat;
+    else if (key == "tol") m.gs.tol = std::stod(val) * 1e-9;
     else throw std::invalid_argument("method " + spec + ": unknown key '" + key + "'");
   }
   return m;

@@ -10,6 +10,7 @@
 
 #include "model/metrics.hpp"
 #include "model/pupil.hpp"
+#include "model/tilt_start.hpp"
 
 namespace nlcwfs {
 
@@ -51,6 +52,7 @@ std::string GsConfig::variant_in_use() const {
   if (heavy_ball != 0.0) return "heavy_ball";
   if (change_of_gs_step) return "change_of_gs_step";
   if (stall_ratio != 0.0) return "stall_ratio";
+  if (start != GsStart::flat) return "start";
   return "";
 }
 
@@ -58,6 +60,10 @@ GsReconstructor::GsReconstructor(const SensorSetup& setup, const GsConfig& confi
     : setup_(setup), config_(config) {
   setup_.validate();
   config_.validate();
+  if (config_.start == GsStart::centroid_tilt &&
+      std::all_of(setup_.planes.begin(), setup_.planes.end(), [&](double z) { return z == setup_.planes[0]; }))
+    throw std::invalid_argument("GS start tilt: the planes must lie at two distances at least (a line through "
+                                "the centroids needs them); allowed with one distance: start flat");
   const Grid& g = setup_.grid;
   pupil_ = circular_mask(g, setup_.diameter);
   inner_ = inner_pupil(g, setup_.diameter);
@@ -215,6 +221,12 @@ GsResult GsReconstructor::run(const std::vector<Image>& intensities, const Field
       throw std::invalid_argument("initial field is " + std::to_string(initial->rows()) + " x " +
                                   std::to_string(initial->cols()) + ", the grid is " + std::to_string(n));
     u = pupil_.select(*initial, cplx(0.0, 0.0));
+  } else if (config_.start == GsStart::centroid_tilt) {
+    // The centroids' tilt at the flat start's amplitude.
+    const Image ph = tilt_phase(setup_.grid, centroid_tilt(setup_, intensities));
+    u = Field::Zero(n, n);
+    for (Eigen::Index i = 0; i < u.size(); ++i)
+      if (pupil_(i)) u(i) = std::polar(a0, ph(i));
   } else {
     // Flat phase; amplitude from the first plane's energy spread over the pupil.
     u = pupil_.select(Field::Constant(n, n, cplx(a0, 0.0)), cplx(0.0, 0.0));

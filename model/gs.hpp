@@ -24,6 +24,10 @@
 
 namespace nlcwfs {
 
+// Where the loop starts when run() is given no initial field: the flat
+// phase, or the tilt of the planes' intensity centroids (model/tilt_start.hpp).
+enum class GsStart { flat, centroid_tilt };
+
 struct GsConfig {
   // The default relaxation of the amplitude replacement (docs/results.md,
   // "What became default, and what did not"). In the kernel it is the Q1.16
@@ -58,6 +62,10 @@ struct GsConfig {
   // visits them, each once; empty: the setup's order. The constructor checks
   // it against the setup.
   std::vector<int> order;
+  // The start phase (docs/results.md, "The tilt start"): flat, or the
+  // centroids' tilt. Not yet in the kernel or the RTL (docs/architecture.md,
+  // "The tilt start", says what they need); hls::reconstruct_fixed refuses it.
+  GsStart start = GsStart::flat;
   // Amplitude replacement on the whole grid, with amplitude 0 outside the
   // detector window (true), or on the window only (false).
   bool replace_whole_grid = false;

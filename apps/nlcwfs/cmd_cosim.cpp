@@ -27,6 +27,7 @@
 
 #include "apps/io/atomic_file.hpp"
 #include "apps/nlcwfs/commands.hpp"
+#include "apps/nlcwfs/engine.hpp"
 #include "apps/nlcwfs/job.hpp"
 #include "apps/nlcwfs/options.hpp"
 #include "apps/nlcwfs/progress.hpp"
@@ -83,6 +84,7 @@ void run_cosim(const CosimOptions& o) {
   check_probability("--stall-out", o.stall_out);
   const SensorSetup setup = o.sensor.setup();
   const GsConfig gs = o.sensor.gs();
+  check_flat_start(gs, "cosim");
   const int n = setup.grid.n;
   if (!cosim::rtl_built_for(n)) {
     std::string sizes;

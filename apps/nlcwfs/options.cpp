@@ -38,6 +38,8 @@ void add_sensor_flags(CLI::App* c, SensorOptions& o) {
            "GS: reset the pupil amplitude every loop, on or off (off with --relax 1: the plain loop)");
   add_real(c, "--relax", o.relax, "GS: relaxation r of the amplitude replacement |U| + r (A - |U|), in (0, 2)",
            Bounds::positive(2.0));
+  add_text(c, "--start", o.start,
+           "GS: start phase, flat or tilt (the tilt of the planes' intensity centroids; double engine only)");
   add_text(c, "--fft", o.fft, "FFT backend: kiss or fftw");
   add_real(c, "--L0", o.L0, "Outer scale, m (0: Kolmogorov)", Bounds::at_least(0.0));
   add_real(c, "--l0", o.l0, "Inner scale, m (0: none)", Bounds::at_least(0.0));

@@ -61,6 +61,7 @@ struct SensorOptions {
   int max_iter = 20;
   std::string pupil_amplitude = "on";         // GsConfig::pupil_amplitude: on or off
   double relax = GsConfig::kDefaultRelax;     // GsConfig::amplitude_relax, in (0, 2)
+  std::string start = "flat";                 // GsConfig::start: flat or tilt
   std::string fft = kDefaultFft;
   double L0 = 0.0;              // 0: Kolmogorov
   double l0 = 0.0;

@@ -143,6 +143,9 @@ GsConfig SensorOptions::gs() const {
   g.pupil_amplitude = pupil_amplitude == "on";
   if (!(relax < 2.0)) throw std::invalid_argument(flag_value("--relax", relax) + ": allowed a number in (0, 2)");
   g.amplitude_relax = relax;
+  if (start != "flat" && start != "tilt")
+    throw std::invalid_argument(flag_label("--start") + " = " + start + ": allowed flat, tilt");
+  g.start = start == "tilt" ? GsStart::centroid_tilt : GsStart::flat;
   g.fft = parse_fft_backend(fft);
   g.validate();
   return g;
