@@ -15,7 +15,7 @@
 // order), whole (replace_whole_grid), pupamp (pupil_amplitude), relax=R
 // (amplitude_relax), mom=B (momentum), amom=B (momentum_adaptive_max),
 // hb=B (heavy_ball), gsstep (change_of_gs_step), start=tilt (start, the
-// centroids' tilt), tol=T (the stopping tolerance in nm; without it 1 nm,
+// centroids' tilt), esc=Q (escape_ratio), escr=R (escape_relax), tol=T (the stopping tolerance in nm; without it 1 nm,
 // bench::kIssue9Tol); tie: start from the
 // transport-of-intensity phase of the near pair (this file, tie_phase).
 // A label alone is the plain loop (GsConfig::plain_loop()).
@@ -104,6 +104,8 @@ Method parse_method(const std::string& spec, const GsConfig& base) {
     else if (key == "tie") m.tie = true;
     else if (key == "start" && (val == "tilt" || val == "flat"))
       m.gs.start = val == "tilt" ? GsStart::centroid_tilt : GsStart::flat;
+    else if (key == "esc") m.gs.escape_ratio = std::stod(val);
+    else if (key == "escr") m.gs.escape_relax = std::stod(val);
     else if (key == "tol") m.gs.tol = std::stod(val) * 1e-9;
     else throw std::invalid_argument("method " + spec + ": unknown key '" + key + "'");
   }

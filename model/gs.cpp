@@ -29,6 +29,10 @@ void GsConfig::validate() const {
   if (!(momentum_adaptive_max >= 0.0 && momentum_adaptive_max <= 10.0))
     throw std::invalid_argument("adaptive momentum max = " + format_g(momentum_adaptive_max) +
                                 ": must be in [0, 10] (0: off)");
+  if (!(escape_ratio >= 0.0 && escape_ratio <= 10.0))
+    throw std::invalid_argument("escape ratio = " + format_g(escape_ratio) + ": must be in [0, 10] (0: off)");
+  if (!(escape_relax > 0.0 && escape_relax < 2.0))
+    throw std::invalid_argument("escape relaxation = " + format_g(escape_relax) + ": must be in (0, 2)");
   if (!(stall_ratio >= 0.0 && stall_ratio <= 10.0))
     throw std::invalid_argument("stall ratio = " + format_g(stall_ratio) + ": must be in [0, 10] (0: off)");
   if (!(heavy_ball > -1.0 && heavy_ball < 1.0))
@@ -53,6 +57,7 @@ std::string GsConfig::variant_in_use() const {
   if (change_of_gs_step) return "change_of_gs_step";
   if (stall_ratio != 0.0) return "stall_ratio";
   if (start != GsStart::flat) return "start";
+  if (escape_ratio != 0.0) return "escape_ratio";
   return "";
 }
 
@@ -143,7 +148,7 @@ void relax_amplitude(Field& u, const Image& a, int lo, int c, double r) {
 void GsReconstructor::iterate(Field& u, const std::vector<Image>& amplitudes) const {
   double a0 = 0.0;
   if (config_.pupil_amplitude) a0 = start_amplitude(amplitudes);
-  loop(u, amplitudes, a0);
+  loop(u, amplitudes, a0, config_.amplitude_relax);
 }
 
 double GsReconstructor::start_amplitude(const std::vector<Image>& amplitudes) const {
@@ -151,15 +156,15 @@ double GsReconstructor::start_amplitude(const std::vector<Image>& amplitudes) co
   return std::sqrt((window_.select(amplitudes[0].square(), 0.0)).sum() / double(count(pupil_)));
 }
 
-void GsReconstructor::loop(Field& u, const std::vector<Image>& amplitudes, double a0) const {
+void GsReconstructor::loop(Field& u, const std::vector<Image>& amplitudes, double a0, double relax) const {
   const int n = setup_.grid.n, c = config_.replace_whole_grid ? n : setup_.crop(), lo = n / 2 - c / 2;
   for (std::size_t k = 0; k < order_.size(); ++k) {
     steps_[k].apply(u);
     const Image& a = amplitudes[order_[k]];
-    if (config_.amplitude_relax == 1.0)
+    if (relax == 1.0)
       replace_amplitude(u, a, lo, c);
     else
-      relax_amplitude(u, a, lo, c, config_.amplitude_relax);
+      relax_amplitude(u, a, lo, c, relax);
   }
   steps_.back().apply(u);
   // Zero outside the pupil: whole rows above and below, the ends of the others.
@@ -237,7 +242,10 @@ GsResult GsReconstructor::run(const std::vector<Image>& intensities, const Field
   double m1 = 0.0, m2 = 0.0;  // the GS steps' RMS of the last two loops
   for (int it = 0; it < config_.max_iter; ++it) {
     const Field previous = u;
-    loop(u, amplitudes, a0);
+    const bool escape = config_.escape_ratio > 0.0 && it >= 2 &&
+                        r.history[it - 1].change_m > config_.escape_ratio * r.history[it - 2].change_m;
+    r.escape_loops += escape;
+    loop(u, amplitudes, a0, escape ? config_.escape_relax : config_.amplitude_relax);
     const double gs_step = rms_phase_change(u, previous, pupil_);
     double beta = config_.momentum;
     if (config_.momentum_adaptive_max > 0.0 && it >= 2 && m2 > 0.0) {

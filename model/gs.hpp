@@ -47,6 +47,15 @@ struct GsConfig {
   // the kernel or the RTL (docs/architecture.md, section 8, says its cost);
   // hls::reconstruct_fixed refuses it (variant_in_use()).
   double stall_ratio = 0.0;
+  // The escape relaxation (docs/results.md, "The tilt start and the escape relaxation"): > 0
+  // runs a loop with the relaxation escape_relax instead of amplitude_relax
+  // when the change of the loop before it failed to fall by this factor
+  // (change_{k-1} > escape_ratio change_{k-2}), so that a screen on a plateau
+  // leaves it; the next loop that falls returns to amplitude_relax. 0: off.
+  // In [0, 10]. Not yet in the kernel or the RTL (docs/architecture.md,
+  // section 8, "escape relaxation", says what they need).
+  double escape_ratio = 0.0;
+  double escape_relax = 1.5;  // in (0, 2)
   FftBackend fft = FftBackend::kiss;
 
   // Variants of the loop (issue 9). docs/results.md, "GS loop variants",
@@ -62,9 +71,9 @@ struct GsConfig {
   // visits them, each once; empty: the setup's order. The constructor checks
   // it against the setup.
   std::vector<int> order;
-  // The start phase (docs/results.md, "The tilt start"): flat, or the
+  // The start phase (docs/results.md, "The tilt start and the escape relaxation"): flat, or the
   // centroids' tilt. Not yet in the kernel or the RTL (docs/architecture.md,
-  // "The tilt start", says what they need); hls::reconstruct_fixed refuses it.
+  // section 8, "tilt start", says what they need); hls::reconstruct_fixed refuses it.
   GsStart start = GsStart::flat;
   // Amplitude replacement on the whole grid, with amplitude 0 outside the
   // detector window (true), or on the window only (false).
@@ -111,6 +120,7 @@ struct GsResult {
   int iterations = 0;
   bool converged = false;  // the change fell below tol
   bool stalled = false;    // the stall rule ended the loop (GsConfig::stall_ratio)
+  int escape_loops = 0;    // loops run at GsConfig::escape_relax
   std::vector<GsStep> history;
   long negative_pixels = 0;  // measured intensities < 0 (read noise) taken as 0 in the amplitude
   double seconds = 0;
@@ -144,7 +154,7 @@ class GsReconstructor {
   std::vector<Propagator> steps_;  // z_1 - 0, z_2 - z_1, ..., 0 - z_P in loop order
 
   // One loop; a0 is the pupil amplitude when config_.pupil_amplitude is set.
-  void loop(Field& u, const std::vector<Image>& amplitudes, double a0) const;
+  void loop(Field& u, const std::vector<Image>& amplitudes, double a0, double relax) const;
   std::vector<std::pair<int, int>> pupil_span_;  // per row, the pupil's pixels [x0, x1)
 };
 

@@ -1,5 +1,5 @@
-// The tilt start of the GS loop (docs/architecture.md, "The tilt start";
-// docs/results.md, "The tilt start"): a start phase from the planes'
+// The tilt start of the GS loop (docs/architecture.md, section 4, "The tilt
+// start"; docs/results.md, "The tilt start and the escape relaxation"): a start phase from the planes'
 // intensity centroids instead of a flat one.
 //
 // In the paraxial limit the intensity centroid of a propagated field moves

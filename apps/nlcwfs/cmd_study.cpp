@@ -63,6 +63,8 @@ nlohmann::json describe(const StudyOptions& o, const std::vector<StudyConfig>& c
                         {"detector", s.detector_px}, {"oversample", s.oversample}, {"seed", s.seed},
                         {"photons", s.photons}, {"poisson", s.poisson}, {"read_noise", s.read_noise},
                         {"tol", s.tol}, {"max_iter", s.max_iter}, {"fft", s.fft},
+                        {"pupil_amplitude", s.pupil_amplitude}, {"relax", s.relax}, {"start", s.start},
+                        {"escape_ratio", s.escape_ratio}, {"escape_relax", s.escape_relax},
                         {"L0", s.L0}, {"l0", s.l0}};
   if (o.kind == "placement") inputs["trials"] = o.trials;
   if (o.kind == "sampling") inputs["sampling"] = o.sampling;

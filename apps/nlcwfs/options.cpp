@@ -40,6 +40,12 @@ void add_sensor_flags(CLI::App* c, SensorOptions& o) {
            Bounds::positive(2.0));
   add_text(c, "--start", o.start,
            "GS: start phase, flat or tilt (the tilt of the planes' intensity centroids; double engine only)");
+  add_real(c, "--escape-ratio", o.escape_ratio,
+           "GS: run a loop at --escape-relax when the last change fell by less than this factor (0: off; "
+           "double engine only)",
+           Bounds::at_least(0.0, 10.0));
+  add_real(c, "--escape-relax", o.escape_relax, "GS: the relaxation of an escape loop, in (0, 2)",
+           Bounds::positive(2.0));
   add_text(c, "--fft", o.fft, "FFT backend: kiss or fftw");
   add_real(c, "--L0", o.L0, "Outer scale, m (0: Kolmogorov)", Bounds::at_least(0.0));
   add_real(c, "--l0", o.l0, "Inner scale, m (0: none)", Bounds::at_least(0.0));

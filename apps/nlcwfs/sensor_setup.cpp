@@ -146,6 +146,10 @@ GsConfig SensorOptions::gs() const {
   if (start != "flat" && start != "tilt")
     throw std::invalid_argument(flag_label("--start") + " = " + start + ": allowed flat, tilt");
   g.start = start == "tilt" ? GsStart::centroid_tilt : GsStart::flat;
+  g.escape_ratio = escape_ratio;
+  if (!(escape_relax < 2.0))
+    throw std::invalid_argument(flag_value("--escape-relax", escape_relax) + ": allowed a number in (0, 2)");
+  g.escape_relax = escape_relax;
   g.fft = parse_fft_backend(fft);
   g.validate();
   return g;

@@ -105,6 +105,14 @@ TEST_F(Compare, BadWidthsAndEngineExit2) {
       {{"reconstruct", "--pupil-amplitude", "maybe"}, {"--pupil-amplitude = maybe", "allowed on, off"}},
       {{"reconstruct", "--relax", "2"}, {"--relax = 2", "(0, 2)"}},
       {{"reconstruct", "--relax", "0"}, {"--relax", "> 0"}},
+      // The tilt start and the escape relaxation are in the double engine only.
+      {{"reconstruct", "--engine", "fixed", "--start", "tilt"}, {"--start tilt", "double engine only", "--start flat"}},
+      {{"compare", "--start", "tilt"}, {"--start tilt", "double engine only"}},
+      {{"reconstruct", "--engine", "fixed", "--escape-ratio", "0.9"},
+       {"--escape-ratio 0.9", "double engine only", "--escape-ratio 0"}},
+      {{"reconstruct", "--start", "tilted"}, {"--start = tilted", "allowed flat, tilt"}},
+      {{"reconstruct", "--escape-ratio", "11"}, {"--escape-ratio = 11", "from 0 to 10"}},
+      {{"reconstruct", "--escape-relax", "2"}, {"--escape-relax = 2", "(0, 2)"}},
   };
   for (const Case& c : cases) {
     // kTiny before the case's flags, so that a case's --n overrides its --n 32.

@@ -1,5 +1,5 @@
 // The tilt start (model/tilt_start.hpp, GsConfig::start; docs/results.md,
-// "The tilt start"): the centroids measure a known tilt, the start is a
+// "The tilt start and the escape relaxation"): the centroids measure a known tilt, the start is a
 // tilt the loop then refines, and what it cannot do is refused by name.
 #include <gtest/gtest.h>
 
