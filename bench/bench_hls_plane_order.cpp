@@ -9,12 +9,14 @@
 // (issue 9's definition), and for the C model the clocks it counted per
 // frame. --pupamp and --relax r run the kernel's GS variants (the pupil
 // amplitude reset to a0, the relaxed replacement; hls/relax.hpp) on both
-// engines; the rows then name them after the order.
+// engines; the rows then name them after the order. --escape Q runs the
+// escape relaxation on both (GsConfig::escape_ratio; the kernel's word is a
+// shift, so Q = 2^(-s/2): 1, 0.7071, 0.5, ...).
 //
 //   build/bench/bench_hls_plane_order [--config paper|default] [--oversample K]
 //       [--screens S] [--seed SEED] [--fft kiss|fftw] [--order 0123]...
-//       [--pupamp on|off] [--relax R] [--outliers on|off] [--max-iter M]
-//       [--tol NM]... [--stall Q]...
+//       [--pupamp on|off] [--relax R] [--escape Q] [--escape-relax R]
+//       [--outliers on|off] [--max-iter M] [--tol NM]... [--stall Q]...
 // --tol (nm, repeatable; default 1) runs every order at each tolerance on
 // both engines (the stopping rule, docs/results.md "The stopping rule").
 // --stall Q (repeatable) adds rows that also stop when the metric fails to
@@ -46,6 +48,8 @@ struct Options {
   std::vector<std::string> orders;
   bool pupamp = false;
   double relax = 1.0;
+  double escape = 0.0;  // GsConfig::escape_ratio (0: off); the kernel takes q = 2^(-s/2)
+  double escape_relax = GsConfig{}.escape_relax;
   bool outliers = false;
   int max_iter = 20;
   std::vector<double> tols_nm;
@@ -66,6 +70,8 @@ Options parse(int argc, char** argv) {
     else if (a == "--order") o.orders.push_back(v);
     else if (a == "--pupamp" && (v == "on" || v == "off")) o.pupamp = v == "on";
     else if (a == "--relax") o.relax = std::stod(v);
+    else if (a == "--escape") o.escape = std::stod(v);
+    else if (a == "--escape-relax") o.escape_relax = std::stod(v);
     else if (a == "--outliers" && (v == "on" || v == "off")) o.outliers = v == "on";
     else if (a == "--max-iter") o.max_iter = std::stoi(v);
     else if (a == "--tol") o.tols_nm.push_back(std::stod(v));
@@ -143,11 +149,14 @@ int run(const Options& o) {
   cfg.fft = o.fft;
   cfg.pupil_amplitude = o.pupamp;
   cfg.amplitude_relax = o.relax;
+  cfg.escape_ratio = o.escape;
+  cfg.escape_relax = o.escape_relax;
   cfg.max_iter = o.max_iter;
   cfg.validate();
   std::string variants;
   if (o.pupamp) variants += ",pupamp";
   if (o.relax != 1.0) variants += ",relax=" + format_g(o.relax);
+  if (o.escape != 0.0) variants += ",esc=" + format_g(o.escape) + "/" + format_g(o.escape_relax);
   const int passes_per_loop = 2 * (int(setup.planes.size()) + 1);  // hls/cycles.hpp, iteration
   std::printf("| method | engine | mean loops | not converged in %d | stalled | WFE mean / median (nm) | failed unwraps | FFT passes per frame (mean) | C model clocks per frame (mean) |\n",
               cfg.max_iter);

@@ -217,7 +217,7 @@ using TopParams = VariantParams<128>;  // the synthesis top, hls/top.cpp: the de
 
 // ---------------------------------------------------------------- config --
 // Convergence threshold and 1/n_pupil are generated words (hls/gen/).
-enum class ConfigRule { ok, planes, max_iter, crop, n_pupil, inv_npupil, relax, no_variant_units };
+enum class ConfigRule { ok, planes, max_iter, crop, n_pupil, inv_npupil, relax, escape, no_variant_units };
 
 struct KernelConfig {
   int planes = 0;                // P, 1..kMaxPlanes
@@ -233,13 +233,22 @@ struct KernelConfig {
   // r = 1, the plain projection; 1.3 is 85197, 1.30000305).
   bool pupil_amplitude = false;
   std::uint32_t relax = kRelaxOne;
+  // The escape relaxation (docs/results.md, "The tilt start and the escape
+  // relaxation"; GsConfig::escape_ratio): relax_escape != 0 runs loop k >= 3
+  // at this Q1.16 word instead of `relax` when the metric of loop k - 1
+  // exceeds the metric of loop k - 2 shifted right by escape_shift (the
+  // metric is a sum of squares, so the change ratio q is 2^(-escape_shift/2):
+  // 2 is q = 0.5). 0: off. In the C model only; the RTL does not have it yet
+  // (docs/architecture.md, section 8).
+  std::uint32_t relax_escape = 0;
+  int escape_shift = 2;  // 0..63
 
   static constexpr int kInvNpupilFrac = 40;
   static constexpr std::uint64_t kInvNpupilMax = (std::uint64_t(1) << (kInvNpupilFrac + 1)) - 1;
   static constexpr int kRelaxFrac = 16;
   static constexpr std::uint32_t kRelaxOne = std::uint32_t(1) << kRelaxFrac;
   static constexpr std::uint32_t kRelaxMax = (std::uint32_t(1) << (kRelaxFrac + 1)) - 1;
-  constexpr bool variant_in_use() const { return pupil_amplitude || relax != kRelaxOne; }
+  constexpr bool variant_in_use() const { return pupil_amplitude || relax != kRelaxOne || relax_escape != 0; }
 
   // The first violated rule (ConfigRule::ok if none). n: the kernel's N;
   // max_planes, max_iters, variant_units: Params::kMaxPlanes /
@@ -253,6 +262,7 @@ struct KernelConfig {
            : (n_pupil < 1 || n_pupil > n * n)                  ? ConfigRule::n_pupil
            : (inv_npupil == 0 || inv_npupil > kInvNpupilMax)   ? ConfigRule::inv_npupil
            : (relax == 0 || relax > kRelaxMax)                 ? ConfigRule::relax
+           : (relax_escape > kRelaxMax || escape_shift < 0 || escape_shift > 63) ? ConfigRule::escape
            : (variant_in_use() && !variant_units)              ? ConfigRule::no_variant_units
                                                                : ConfigRule::ok;
   }
@@ -284,9 +294,15 @@ struct KernelConfig {
       case ConfigRule::relax:
         throw std::invalid_argument("hls kernel: relax word = " + std::to_string(relax) +
                                     ": allowed 1..2^17-1 (Q1.16, r in (0, 2))");
+      case ConfigRule::escape:
+        throw std::invalid_argument("hls kernel: escape relax word = " + std::to_string(relax_escape) +
+                                    ", escape shift = " + std::to_string(escape_shift) +
+                                    ": allowed a word 0 (off) or 1..2^17-1 and a shift 0..63");
       case ConfigRule::no_variant_units:
         throw std::invalid_argument(std::string("hls kernel: ") +
-                                    (pupil_amplitude ? "pupil_amplitude" : "relax word = " + std::to_string(relax)) +
+                                    (pupil_amplitude    ? std::string("pupil_amplitude")
+                                     : relax_escape != 0 ? "escape relax word = " + std::to_string(relax_escape)
+                                                         : "relax word = " + std::to_string(relax)) +
                                     ": this kernel has no GS variant units (Params::kVariantUnits); allowed: "
                                     "pupil_amplitude off and relax = 2^16 (r = 1)");
     }
@@ -303,6 +319,16 @@ struct KernelConfig {
       throw std::invalid_argument("hls kernel: amplitude relaxation = " + std::to_string(r) +
                                   ": allowed (0, 2), in steps of 2^-16");
     return static_cast<std::uint32_t>(w);
+  }
+  // The escape ratio q as the shift s of escape_shift: the metric is a sum
+  // of squares, so q^2 = 2^-s; throws unless q = 2^(-s/2), s = 0..63.
+  static int escape_shift_of(double q) {
+    const double s = -2.0 * std::log2(q), r = std::nearbyint(s);
+    if (!(q > 0.0 && q <= 1.0) || std::abs(s - r) > 1e-9 || r > 63.0)
+      throw std::invalid_argument("hls kernel: escape ratio = " + std::to_string(q) +
+                                  ": the kernel compares the metric with the last one shifted right by s bits; "
+                                  "allowed q = 2^(-s/2), s = 0..63 (1, 0.70710678, 0.5, 0.35355339, 0.25, ...)");
+    return static_cast<int>(r);
   }
 #endif
 };

@@ -292,9 +292,13 @@ std::uint64_t reconstruct(InStream& intensity, OutStream& phase_out, MetricOut& 
   in.pupil_amplitude = cfg.pupil_amplitude;
   in.relax = cfg.relax;
   if (P::kVariantUnits) in.a0_gain = detail::start_amplitude_gain<P>(typename P::Amp(a0), t.inv_gain, sat, probe);
+  std::uint64_t m1 = 0, m2 = 0;  // the metrics of the last two loops, for the escape relaxation
 NLCWFS_HLS_LOOP(frame_loop)
   for (int it = 0; it < cfg.max_iter; ++it) {
     NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 1 max = 20)
+    // The escape relaxation (KernelConfig::relax_escape): loop it >= 2 runs at
+    // the escape word when the last metric failed to fall by 2^-escape_shift.
+    in.relax = cfg.relax_escape != 0 && it >= 2 && m1 > (m2 >> cfg.escape_shift) ? cfg.relax_escape : cfg.relax;
   NLCWFS_HLS_LOOP(plane_loop)
     for (int k = 0; k <= cfg.planes; ++k) {
       NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 5 max = 5)
@@ -313,6 +317,8 @@ NLCWFS_HLS_LOOP(frame_loop)
       probe.pass(engine.run(rows, in, mem, sat, metric));
       probe.pass(engine.run(cols, in, mem, sat, metric));
       if (back) {
+        m2 = m1;
+        m1 = metric;
         metric_out.write(metric);
         st.iterations = it + 1;
         st.converged = metric < cfg.tol_sq_n;

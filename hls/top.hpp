@@ -9,7 +9,7 @@
 //   phase      AXI4-Stream out, 16-bit pupil phase in turns, TLAST on the last
 //   metric     AXI4-Stream out, the 64-bit convergence metric of each loop
 //   config     AXI4-Lite: planes, max_iter, crop, tol_sq_n, 1/n_pupil, n_pupil,
-//              pupil_amplitude, relax
+//              pupil_amplitude, relax, relax_escape, escape_shift
 //   twiddle, transfer, pupil   memory ports (BRAM interfaces) holding the
 //              generator's tables (hls/gen/): they depend on the sensor
 //              setup, which an instrument changes at run time

@@ -114,6 +114,10 @@ TableWords host_tables(const SensorSetup& setup, const GsConfig& config, const F
   TableWords t = generate_tables(table_spec(setup, config, widths));
   t.config.pupil_amplitude = config.pupil_amplitude;
   t.config.relax = KernelConfig::relax_word(config.amplitude_relax);
+  if (config.escape_ratio != 0.0) {
+    t.config.escape_shift = KernelConfig::escape_shift_of(config.escape_ratio);
+    t.config.relax_escape = KernelConfig::relax_word(config.escape_relax);
+  }
   return t;
 }
 
@@ -127,17 +131,21 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
   GsConfig others = config;
   others.pupil_amplitude = false;
   others.amplitude_relax = 1.0;
+  others.escape_ratio = 0.0;
   if (!others.variant_in_use().empty())
     throw std::invalid_argument("hls host: the GS variant '" + others.variant_in_use() +
-                                "' is not in the fixed-point kernel; allowed: pupil_amplitude and amplitude_relax "
-                                "(the others at their default value)");
+                                "' is not in the fixed-point kernel; allowed: pupil_amplitude, amplitude_relax and "
+                                "escape_ratio (the others at their default value)");
   const std::uint32_t relax = KernelConfig::relax_word(config.amplitude_relax);
-  const bool variant_units = config.pupil_amplitude || relax != KernelConfig::kRelaxOne;
+  const bool variant_units =
+      config.pupil_amplitude || relax != KernelConfig::kRelaxOne || config.escape_ratio != 0.0;
   const int n = setup.grid.n;
   const KernelInstance* inst = find_instance(n, widths, variant_units);
   if (!inst && variant_units) {
     std::ostringstream s;
-    s << "hls host: no fixed-point kernel with the GS variant units (pupil_amplitude, amplitude_relax) for n = " << n
+    s << "hls host: no fixed-point kernel with the GS variant units (pupil_amplitude, amplitude_relax, "
+         "escape_ratio) for n = "
+      << n
       << " with " << widths_text(widths) << "; built: the default widths at n =";
     for (const auto& i : all_instances())
       if (i.variant_units) s << " " << i.n;

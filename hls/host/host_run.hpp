@@ -114,7 +114,8 @@ std::vector<std::uint16_t> to_detector_words(const SensorSetup& setup, const std
                                              double gain, long* clamped);
 TableSpec table_spec(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths);
 // The generator's tables with the GS variant words of `config` in their
-// KernelConfig (pupil_amplitude, the Q1.16 relax word): what a kernel runs
+// KernelConfig (pupil_amplitude, the Q1.16 relax word, the escape words;
+// an escape ratio other than 2^(-s/2) is refused by name): what a kernel runs
 // `config` from. tables.config.variant_in_use() then says whether it needs
 // the variant units (the default GsConfig does: docs/results.md, "What
 // became default, and what did not").

@@ -108,8 +108,8 @@ TEST_F(Compare, BadWidthsAndEngineExit2) {
       // The tilt start and the escape relaxation are in the double engine only.
       {{"reconstruct", "--engine", "fixed", "--start", "tilt"}, {"--start tilt", "double engine only", "--start flat"}},
       {{"compare", "--start", "tilt"}, {"--start tilt", "double engine only"}},
-      {{"reconstruct", "--engine", "fixed", "--escape-ratio", "0.9"},
-       {"--escape-ratio 0.9", "double engine only", "--escape-ratio 0"}},
+      // The kernel's escape compares the metric with a shifted one: q = 2^(-s/2) only.
+      {{"reconstruct", "--engine", "fixed", "--escape-ratio", "0.9"}, {"escape ratio = 0.9", "allowed q = 2^(-s/2)"}},
       {{"reconstruct", "--start", "tilted"}, {"--start = tilted", "allowed flat, tilt"}},
       {{"reconstruct", "--escape-ratio", "11"}, {"--escape-ratio = 11", "from 0 to 10"}},
       {{"reconstruct", "--escape-relax", "2"}, {"--escape-relax = 2", "(0, 2)"}},

@@ -102,6 +102,17 @@ TEST_F(Cosim, RefusesAnNWithoutRtlAndBadStalls) {
   EXPECT_TRUE(contains(b.err, "--stall-out = 1.5") && contains(b.err, "from 0 to 0.95")) << b.err;
 }
 
+TEST_F(Cosim, RefusesWhatTheRtlDoesNotHave) {
+  // The escape relaxation is in the C model, not yet in the RTL; the tilt
+  // start in neither (docs/architecture.md, section 8).
+  const Result a = nlcwfs({"cosim", "--escape-ratio", "0.5"});
+  EXPECT_EQ(a.rc, 2);
+  EXPECT_TRUE(contains(a.err, "--escape-ratio 0.5") && contains(a.err, "not yet in the RTL")) << a.err;
+  const Result b = nlcwfs({"cosim", "--start", "tilt"});
+  EXPECT_EQ(b.rc, 2);
+  EXPECT_TRUE(contains(b.err, "--start tilt") && contains(b.err, "double engine only")) << b.err;
+}
+
 #else
 
 TEST_F(Cosim, SaysItWasBuiltWithoutVerilator) {
