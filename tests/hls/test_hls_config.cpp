@@ -35,6 +35,20 @@ KernelConfig good() {
   return c;
 }
 
+TEST(HlsConfig, EscapeWordsAndMissingUnitsAreRefused) {
+  KernelConfig k = good();
+  k.relax_escape = KernelConfig::kRelaxMax + 1;
+  EXPECT_EQ(k.check(32, 8, 255, true), ConfigRule::escape);
+  k.relax_escape = KernelConfig::kRelaxOne;
+  k.escape_shift = 64;
+  EXPECT_EQ(k.check(32, 8, 255, true), ConfigRule::escape);
+  expect_error([&] { k.validate(32, 8, 255, true); }, "escape shift = 64");
+  k.escape_shift = 2;
+  EXPECT_EQ(k.check(32, 8, 255, true), ConfigRule::ok);
+  EXPECT_EQ(k.check(32, 8, 255, false), ConfigRule::no_variant_units);
+  expect_error([&] { k.validate(32, 8, 255, false); }, "escape relax word");
+}
+
 TEST(HlsConfig, KernelConfigRejectsBadValues) {
   using P = DefaultParams<32>;
   EXPECT_NO_THROW(good().validate_for<P>());
@@ -140,6 +154,12 @@ TEST(HlsConfig, HostRejectsGsVariants) {
   GsConfig step;
   step.change_of_gs_step = true;
   expect_error([&] { reconstruct_fixed(c.setup, step, c.truth.intensities); }, "variant 'change_of_gs_step'");
+  GsConfig tilt;
+  tilt.start = GsStart::centroid_tilt;
+  expect_error([&] { reconstruct_fixed(c.setup, tilt, c.truth.intensities); }, "variant 'start'");
+  GsConfig escape;  // in the kernel, but only at q = 2^(-s/2)
+  escape.escape_ratio = 0.9;
+  expect_error([&] { reconstruct_fixed(c.setup, escape, c.truth.intensities); }, "allowed q = 2^(-s/2)");
   EXPECT_EQ(GsConfig::plain_loop().variant_in_use(), "");
   EXPECT_EQ(GsConfig{}.variant_in_use(), "pupil_amplitude");  // the default method (model/gs.hpp)
 }

@@ -3,7 +3,7 @@
 // the escape relaxation"): at the loop's own relaxation it is the default
 // kernel bit for bit; it changes the frame exactly from the first loop whose
 // last metric failed to fall to a quarter (q = 0.5); the host maps only
-// ratios q = 2^(-s/2); bad words are refused.
+// ratios q = 2^(-s/2) (bad words: test_hls_config.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,29 +85,6 @@ TEST(HlsEscape, TheHostMapsRatiosThatAreAShiftOnly) {
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find("allowed q = 2^(-s/2)"), std::string::npos) << e.what();
     }
-  }
-}
-
-TEST(HlsEscape, BadWordsAndMissingUnitsAreRefused) {
-  KernelConfig k;
-  k.planes = 4;
-  k.crop_lo = 0;
-  k.crop_hi = 32;
-  k.n_pupil = 100;
-  k.inv_npupil = 1;
-  k.relax_escape = KernelConfig::kRelaxMax + 1;
-  EXPECT_EQ(k.check(32, 8, 255, true), ConfigRule::escape);
-  k.relax_escape = KernelConfig::kRelaxOne;
-  k.escape_shift = 64;
-  EXPECT_EQ(k.check(32, 8, 255, true), ConfigRule::escape);
-  k.escape_shift = 2;
-  EXPECT_EQ(k.check(32, 8, 255, true), ConfigRule::ok);
-  EXPECT_EQ(k.check(32, 8, 255, false), ConfigRule::no_variant_units);
-  try {
-    k.validate(32, 8, 255, false);
-    FAIL() << "accepted without units";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("escape relax word"), std::string::npos) << e.what();
   }
 }
 
