@@ -238,8 +238,8 @@ struct KernelConfig {
   // at this Q1.16 word instead of `relax` when the metric of loop k - 1
   // exceeds the metric of loop k - 2 shifted right by escape_shift (the
   // metric is a sum of squares, so the change ratio q is 2^(-escape_shift/2):
-  // 2 is q = 0.5). 0: off. In the C model only; the RTL does not have it yet
-  // (docs/architecture.md, section 8).
+  // 2 is q = 0.5). 0: off. The RTL's registers RELAX_ESC and ESC_SHIFT
+  // (rtl/nlcwfs_frame_ctrl.sv).
   std::uint32_t relax_escape = 0;
   int escape_shift = 2;  // 0..63
 

@@ -52,8 +52,8 @@ struct GsConfig {
   // when the change of the loop before it failed to fall by this factor
   // (change_{k-1} > escape_ratio change_{k-2}), so that a screen on a plateau
   // leaves it; the next loop that falls returns to amplitude_relax. 0: off.
-  // In [0, 10]. In the C model too (hls::KernelConfig::relax_escape, for q =
-  // 2^(-s/2)); not yet in the RTL (docs/architecture.md, section 8).
+  // In [0, 10]. In the C model and the RTL too (hls::KernelConfig::
+  // relax_escape, rtl/nlcwfs_frame_ctrl.sv), for q = 2^(-s/2).
   double escape_ratio = 0.0;
   double escape_relax = 1.5;  // in (0, 2)
   FftBackend fft = FftBackend::kiss;

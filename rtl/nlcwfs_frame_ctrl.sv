@@ -5,7 +5,8 @@
 //   IDLE    waits for start_i. The configuration is checked (KernelConfig::
 //           check: planes 1..MaxPlanes, max_iter 1..255, 0 <= crop_lo <
 //           crop_hi <= N, n_pupil 1..N^2, inv_npupil > 0, relax 1..2^17-1,
-//           no variant without VariantUnits); a bad one ends the
+//           relax_escape 0..2^17-1, escape_shift 0..63, no variant without
+//           VariantUnits); a bad one ends the
 //           frame with only the bad_config bit, reading no word. A good one
 //           is latched (the registers may change during the frame).
 //   LOAD    the load unit runs (rtl/nlcwfs_load.sv); in the cycle of the last
@@ -17,7 +18,11 @@
 //           amplitude of plane j / 2 on the column pass of steps < P, and
 //           applies the pupil support on the column pass of step P, whose
 //           metric ends the loop: converged when metric < tol_sq_n, or out of
-//           loops at max_iter. The frame's first row pass reads a0.
+//           loops at max_iter. The frame's first row pass reads a0. With
+//           relax_escape != 0, loop k >= 3 (1-based) runs at relax_escape
+//           when the metric of loop k - 1 exceeds that of loop k - 2
+//           shifted right by escape_shift (the escape relaxation,
+//           KernelConfig::relax_escape); relax_o is chosen at each loop's end.
 //   UNLOAD  the phase words out (rtl/nlcwfs_unload.sv).
 //   DRAIN   after a long plane: words are taken and dropped up to TLAST.
 //   DONE    one cycle: done_o, the status word final.
@@ -45,6 +50,8 @@ module nlcwfs_frame_ctrl #(
   input  logic [63:0]                    inv_npupil_i,
   input  logic [31:0]                    variants_i,     // bit 0: pupil-amplitude reset
   input  logic [31:0]                    relax_i,        // Q1.16
+  input  logic [31:0]                    relax_escape_i, // Q1.16, 0: off
+  input  logic [31:0]                    escape_shift_i,
   // the latched configuration, for the units
   output logic [$clog2(MaxPlanes+1)-1:0] planes_o,
   output logic [Log2N:0]                 crop_lo_o,
@@ -109,13 +116,20 @@ module nlcwfs_frame_ctrl #(
                      max_iter_i <= 32'd255 && crop_lo_i < crop_hi_i && crop_hi_i <= 32'(N) &&
                      n_pupil_i >= 32'd1 && n_pupil_i <= 32'(N * N) && inv_npupil_i != '0 &&
                      inv_npupil_i[63:41] == '0 && relax_i != '0 && relax_i <= 32'h1_ffff &&
-                     (VariantUnits || (!variants_i[0] && relax_i == 32'h1_0000));
+                     relax_escape_i <= 32'h1_ffff && escape_shift_i <= 32'd63 &&
+                     (VariantUnits || (!variants_i[0] && relax_i == 32'h1_0000 && relax_escape_i == '0));
   logic unused_variant_bits;
   assign unused_variant_bits = ^variants_i[31:1];
 
   // ---- latched configuration ----
   logic [7:0]  max_iter_q;
   logic [63:0] tol_q;
+  logic [16:0] relax_q, relax_escape_q;  // the latched words; relax_o is the one of the loop
+  logic [5:0]  escape_shift_q;
+  logic [63:0] metric_last_q;            // the metric of the loop before (the escape test)
+  logic [7:0]  iter_q;                   // loops done (the pass schedule, below)
+  logic        loop_ends, escape_next;
+  assign escape_next = relax_escape_q != '0 && iter_q != '0 && metric_i > (metric_last_q >> escape_shift_q);
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       planes_o     <= '0;
@@ -126,6 +140,10 @@ module nlcwfs_frame_ctrl #(
       inv_npupil_o <= '0;
       pupamp_o     <= 1'b0;
       relax_o      <= 17'h1_0000;
+      relax_q      <= 17'h1_0000;
+      relax_escape_q <= '0;
+      escape_shift_q <= '0;
+      metric_last_q  <= '0;
     end else if (state_q == StIdle && start_i && config_ok) begin
       planes_o     <= planes_i[SW-1:0];
       max_iter_q   <= max_iter_i[7:0];
@@ -135,15 +153,20 @@ module nlcwfs_frame_ctrl #(
       inv_npupil_o <= inv_npupil_i[40:0];
       pupamp_o     <= variants_i[0];
       relax_o      <= relax_i[16:0];
+      relax_q      <= relax_i[16:0];
+      relax_escape_q <= relax_escape_i[16:0];
+      escape_shift_q <= escape_shift_i[5:0];
+    end else if (state_q == StPass && loop_ends) begin
+      metric_last_q <= metric_i;
+      relax_o       <= escape_next ? relax_escape_q : relax_q;
     end
   end
 
   // ---- the pass schedule ----
-  logic [7:0]    iter_q;          // loops done
   logic [SW:0]   pass_q;          // pass within the loop, 0 .. 2P + 1
   logic          pass_start_q;
   logic          converged_q, short_q, long_q, bad_q, busy_start_q;
-  logic          last_pass_of_loop, loop_ends, converged_now;
+  logic          last_pass_of_loop, converged_now;
 
   assign pass_columns_o    = pass_q[0];
   assign pass_step_o       = SW'(pass_q >> 1);

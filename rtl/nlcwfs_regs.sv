@@ -16,6 +16,8 @@
 //   0x10 R  CYC_LOAD   0x11 R CYC_PASS_LAST   0x12 R CYC_PASS_MIN
 //   0x13 R  CYC_PASS_MAX   0x14 R CYC_ITER_LAST   0x15 R CYC_UNLOAD
 //   0x16/17 R CYC_FRAME (low, high)   0x18 R PASSES
+//   0x19 RW RELAX_ESC  the escape relaxation, Q1.16; 0 (reset): off
+//   0x1A RW ESC_SHIFT  the escape test's shift s, 0..63 (reset 2: q = 0.5)
 //   0x1F R  ID: 'N' 'L' 'C' and log2 N, so a host can check the build
 //   0x20 RW TBL_ADDR    transfer table word: step * N + bin (bit-reversed)
 //   0x21 W  TBL_RE      0x22 W TBL_IM: writing IM stores {IM, RE} at
@@ -45,6 +47,8 @@ module nlcwfs_regs #(
   output logic [63:0]                       inv_npupil_o,
   output logic [31:0]                       variants_o,
   output logic [31:0]                       relax_o,
+  output logic [31:0]                       relax_escape_o,
+  output logic [31:0]                       escape_shift_o,
   // from the frame control
   input  logic                              busy_i,
   input  logic                              done_i,
@@ -93,6 +97,8 @@ module nlcwfs_regs #(
       inv_npupil_o <= '0;
       variants_o   <= '0;
       relax_o      <= 32'h0001_0000;
+      relax_escape_o <= '0;
+      escape_shift_o <= 32'd2;
       tbl_addr_o   <= '0;
       tbl_re_q     <= '0;
       pupil_row_o  <= '0;
@@ -114,6 +120,8 @@ module nlcwfs_regs #(
           8'h09: inv_npupil_o[63:32] <= wdata_i;
           8'h0E: variants_o <= wdata_i;
           8'h0F: relax_o <= wdata_i;
+          8'h19: relax_escape_o <= wdata_i;
+          8'h1A: escape_shift_o <= wdata_i;
           8'h20: tbl_addr_o <= wdata_i[TW-1:0];
           8'h21: tbl_re_q <= wdata_i[CoefW-1:0];
           8'h22: tbl_addr_o <= tbl_addr_o + 1'b1;
@@ -160,6 +168,8 @@ module nlcwfs_regs #(
       8'h16: rdata_o = cyc_frame_i[31:0];
       8'h17: rdata_o = cyc_frame_i[63:32];
       8'h18: rdata_o = passes_i;
+      8'h19: rdata_o = relax_escape_o;
+      8'h1A: rdata_o = escape_shift_o;
       8'h1F: rdata_o = {8'h4E, 8'h4C, 8'h43, 8'(Log2N)};
       8'h20: rdata_o = 32'(tbl_addr_o);
       8'h28: rdata_o = 32'(pupil_row_o);

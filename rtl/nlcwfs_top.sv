@@ -112,7 +112,7 @@ module nlcwfs_top #(
   logic        reg_start;
   logic [31:0] r_planes, r_max_iter, r_crop_lo, r_crop_hi, r_n_pupil;
   logic [63:0] r_tol, r_inv;
-  logic [31:0] r_variants, r_relax;
+  logic [31:0] r_variants, r_relax, r_relax_escape, r_escape_shift;
   logic        tbl_we, pupil_we;
   logic [SW+Log2N-1:0] tbl_addr;
   logic [2*CoefW-1:0]  tbl_wdata;
@@ -156,6 +156,8 @@ module nlcwfs_top #(
     .inv_npupil_o   (r_inv),
     .variants_o     (r_variants),
     .relax_o        (r_relax),
+    .relax_escape_o (r_relax_escape),
+    .escape_shift_o (r_escape_shift),
     .busy_i         (busy_o),
     .done_i         (done_o),
     .status_i       (status_o),
@@ -194,6 +196,8 @@ module nlcwfs_top #(
     .inv_npupil_i    (r_inv),
     .variants_i      (r_variants),
     .relax_i         (r_relax),
+    .relax_escape_i  (r_relax_escape),
+    .escape_shift_i  (r_escape_shift),
     .planes_o        (planes),
     .crop_lo_o       (crop_lo),
     .crop_hi_o       (crop_hi),

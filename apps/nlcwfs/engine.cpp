@@ -75,18 +75,14 @@ void check_plain_supported(int n, const hls::FixedWidths& w) {
 
 }  // namespace
 
-void check_kernel_method(const GsConfig& gs, const std::string& who, bool rtl) {
+void check_flat_start(const GsConfig& gs, const std::string& who) {
   if (gs.start != GsStart::flat)
     throw std::invalid_argument(who + ": --start tilt is in the double engine only (the kernel and the RTL start "
                                 "flat: docs/architecture.md, section 8); allowed: --start flat");
-  if (rtl && gs.escape_ratio != 0.0)
-    throw std::invalid_argument(who + ": --escape-ratio " + format_g(gs.escape_ratio) +
-                                " is in the double engine and the C model, not yet in the RTL (docs/architecture.md, "
-                                "section 8); allowed: --escape-ratio 0");
 }
 
 void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs) {
-  check_kernel_method(gs, "fixed engine", false);
+  check_flat_start(gs, "fixed engine");
   check_plain_supported(n, w);
   const bool variants = gs.pupil_amplitude ||
                         hls::KernelConfig::relax_word(gs.amplitude_relax) != hls::KernelConfig::kRelaxOne ||

@@ -36,10 +36,9 @@ void check_engine(const std::string& engine);
 // 'p.fits'"); empty: none.
 void check_engine_options(const std::string& engine, const WidthFlags& w, const std::string& initial_label);
 
-// The kernel and the RTL start from a flat phase, and the RTL has no
-// escape relaxation yet: throws, naming `who`, for another GsConfig::start,
-// or (rtl) an escape_ratio other than 0.
-void check_kernel_method(const GsConfig& gs, const std::string& who, bool rtl);
+// The kernel and the RTL start from a flat phase: throws, naming `who`, for
+// any other GsConfig::start.
+void check_flat_start(const GsConfig& gs, const std::string& who);
 
 // Throws std::invalid_argument when no fixed-point kernel is built for grid
 // size n and these widths, naming what is allowed (the sizes built for the

@@ -39,7 +39,7 @@ constexpr std::uint8_t kCtrl = 0x00, kPlanes = 0x01, kMaxIter = 0x02, kCropLo = 
                        kNPupil = 0x05, kTolLo = 0x06, kTolHi = 0x07, kInvLo = 0x08, kInvHi = 0x09,
                        kStatusLo = 0x0A, kStatusHi = 0x0B, kVariants = 0x0E, kRelax = 0x0F, kCycLoad = 0x10, kCycPassLast = 0x11,
                        kCycPassMin = 0x12, kCycPassMax = 0x13, kCycIterLast = 0x14, kCycUnload = 0x15,
-                       kCycFrameLo = 0x16, kCycFrameHi = 0x17, kPasses = 0x18, kId = 0x1F, kTblAddr = 0x20,
+                       kCycFrameLo = 0x16, kCycFrameHi = 0x17, kPasses = 0x18, kRelaxEscape = 0x19, kEscapeShift = 0x1A, kId = 0x1F, kTblAddr = 0x20,
                        kTblRe = 0x21, kTblIm = 0x22, kPupilRow = 0x28, kPupilCommit = 0x29, kPupilWord = 0x30;
 }  // namespace reg
 
@@ -257,6 +257,8 @@ class RtlDriver {
     write_reg(reg::kInvHi, static_cast<std::uint32_t>(c.inv_npupil >> 32));
     write_reg(reg::kVariants, c.pupil_amplitude ? 1u : 0u);
     write_reg(reg::kRelax, c.relax);
+    write_reg(reg::kRelaxEscape, c.relax_escape);
+    write_reg(reg::kEscapeShift, std::uint32_t(c.escape_shift));
   }
 
   RtlOptions opt_;

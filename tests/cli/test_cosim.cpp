@@ -103,14 +103,30 @@ TEST_F(Cosim, RefusesAnNWithoutRtlAndBadStalls) {
 }
 
 TEST_F(Cosim, RefusesWhatTheRtlDoesNotHave) {
-  // The escape relaxation is in the C model, not yet in the RTL; the tilt
-  // start in neither (docs/architecture.md, section 8).
-  const Result a = nlcwfs({"cosim", "--escape-ratio", "0.5"});
+  // The tilt start is in the double engine only (docs/architecture.md,
+  // section 8); the escape takes q = 2^(-s/2) only.
+  const Result a = nlcwfs({"cosim", "--escape-ratio", "0.9"});
   EXPECT_EQ(a.rc, 2);
-  EXPECT_TRUE(contains(a.err, "--escape-ratio 0.5") && contains(a.err, "not yet in the RTL")) << a.err;
+  EXPECT_TRUE(contains(a.err, "escape ratio = 0.9") && contains(a.err, "allowed q = 2^(-s/2)")) << a.err;
   const Result b = nlcwfs({"cosim", "--start", "tilt"});
   EXPECT_EQ(b.rc, 2);
   EXPECT_TRUE(contains(b.err, "--start tilt") && contains(b.err, "double engine only")) << b.err;
+}
+
+// The escape relaxation in the RTL (rtl/nlcwfs_frame_ctrl.sv): bit-exact
+// against the C model on free-running frames (no tolerance stop), where
+// loops escape, and the frames differ from the ones without it.
+TEST_F(Cosim, TheEscapeRelaxationIsBitExact) {
+  const std::vector<std::string> free_run{"cosim", "--json", "--screens", "3", "--tol", "0", "--max-iter", "12"};
+  std::vector<std::string> with = free_run;
+  with.insert(with.end(), {"--escape-ratio", "0.5"});
+  const Result a = nlcwfs(free_run), b = nlcwfs(with);
+  ASSERT_EQ(a.rc, 0) << a.err;
+  ASSERT_EQ(b.rc, 0) << b.err;
+  const json ja = json::parse(a.out), jb = json::parse(b.out);
+  EXPECT_EQ(jb["bit_exact"], true) << jb["first_difference"];
+  EXPECT_EQ(jb["cycles_per_frame"], ja["cycles_per_frame"]);  // no clock added
+  EXPECT_NE(jb["rms_wfe_nm"], ja["rms_wfe_nm"]);              // the escape ran
 }
 
 #else
