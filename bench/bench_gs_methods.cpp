@@ -15,9 +15,9 @@
 // order), whole (replace_whole_grid), pupamp (pupil_amplitude), relax=R
 // (amplitude_relax), mom=B (momentum), amom=B (momentum_adaptive_max),
 // hb=B (heavy_ball), gsstep (change_of_gs_step), start=tilt (start, the
-// centroids' tilt), esc=Q (escape_ratio), escr=R (escape_relax), tol=T (the stopping tolerance in nm; without it 1 nm,
-// bench::kIssue9Tol); tie: start from the
-// transport-of-intensity phase of the near pair (this file, tie_phase).
+// centroids' tilt), esc=Q (escape_ratio), escr=R (escape_relax), tol=T (the
+// stopping tolerance in nm; without it 1 nm, bench::kIssue9Tol); tie: start
+// from the transport-of-intensity phase of the near pair (this file, tie_phase).
 // A label alone is the plain loop (GsConfig::plain_loop()).
 #include <algorithm>
 #include <cmath>

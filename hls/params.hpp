@@ -304,7 +304,7 @@ struct KernelConfig {
                                      : relax_escape != 0 ? "escape relax word = " + std::to_string(relax_escape)
                                                          : "relax word = " + std::to_string(relax)) +
                                     ": this kernel has no GS variant units (Params::kVariantUnits); allowed: "
-                                    "pupil_amplitude off and relax = 2^16 (r = 1)");
+                                    "pupil_amplitude off, relax = 2^16 (r = 1) and escape relax word 0");
     }
   }
   template <class P>

@@ -47,8 +47,8 @@ struct GsConfig {
   // the kernel or the RTL (docs/architecture.md, section 8, says its cost);
   // hls::reconstruct_fixed refuses it (variant_in_use()).
   double stall_ratio = 0.0;
-  // The escape relaxation (docs/results.md, "The tilt start and the escape relaxation"): > 0
-  // runs a loop with the relaxation escape_relax instead of amplitude_relax
+  // The escape relaxation (docs/results.md, "The tilt start and the escape
+  // relaxation"): > 0 runs a loop at escape_relax instead of amplitude_relax
   // when the change of the loop before it failed to fall by this factor
   // (change_{k-1} > escape_ratio change_{k-2}), so that a screen on a plateau
   // leaves it; the next loop that falls returns to amplitude_relax. 0: off.
@@ -71,9 +71,10 @@ struct GsConfig {
   // visits them, each once; empty: the setup's order. The constructor checks
   // it against the setup.
   std::vector<int> order;
-  // The start phase (docs/results.md, "The tilt start and the escape relaxation"): flat, or the
-  // centroids' tilt. Not yet in the kernel or the RTL (docs/architecture.md,
-  // section 8, "tilt start", says what they need); hls::reconstruct_fixed refuses it.
+  // The start phase (docs/results.md, "The tilt start and the escape
+  // relaxation"): flat, or the centroids' tilt. Not yet in the kernel or the
+  // RTL (docs/architecture.md, section 8, "tilt start", says what they
+  // need); hls::reconstruct_fixed refuses it.
   GsStart start = GsStart::flat;
   // Amplitude replacement on the whole grid, with amplitude 0 outside the
   // detector window (true), or on the window only (false).

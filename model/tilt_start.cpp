@@ -1,5 +1,6 @@
 #include "model/tilt_start.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>

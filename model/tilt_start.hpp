@@ -1,6 +1,6 @@
 // The tilt start of the GS loop (docs/architecture.md, section 4, "The tilt
-// start"; docs/results.md, "The tilt start and the escape relaxation"): a start phase from the planes'
-// intensity centroids instead of a flat one.
+// start"; docs/results.md, "The tilt start and the escape relaxation"): a
+// start phase from the planes' intensity centroids instead of a flat one.
 //
 // In the paraxial limit the intensity centroid of a propagated field moves
 // along z in a straight line whose slope is the field's mean propagation

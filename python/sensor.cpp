@@ -213,8 +213,8 @@ void bind_sensor(pyb::module_& m) {
   pyb::class_<Sensor>(m, "Sensor",
                       "An nlCWFS from the sensor flags of nlcwfs simulate / reconstruct as keywords "
                       "(diameter, wavelength, dr0, px_per_r0, n, planes, detector, oversample, seed, photons, "
-                      "poisson, read_noise, tol, max_iter, pupil_amplitude, relax, start, escape_ratio, escape_relax, fft, L0, l0, data_bits, coef_bits, "
-                      "cordic_iters).")
+                      "poisson, read_noise, tol, max_iter, pupil_amplitude, relax, start, escape_ratio, escape_relax, "
+                      "fft, L0, l0, data_bits, coef_bits, cordic_iters).")
       .def(pyb::init(&make_sensor))
       .def("screen", &screen_of, "s"_a = 0,
            "Screen s of the run, as nlcwfs simulate makes it (seed + s), rad, on the fine grid (fine_n, fine_n).")

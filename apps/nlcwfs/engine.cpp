@@ -75,19 +75,19 @@ void check_plain_supported(int n, const hls::FixedWidths& w) {
 
 }  // namespace
 
-void check_flat_start(const GsConfig& gs, const std::string& who) {
+void check_kernel_method(const GsConfig& gs, const std::string& who) {
   if (gs.start != GsStart::flat)
     throw std::invalid_argument(who + ": --start tilt is in the double engine only (the kernel and the RTL start "
                                 "flat: docs/architecture.md, section 8); allowed: --start flat");
+  if (gs.escape_ratio != 0.0) hls::KernelConfig::escape_shift_of(gs.escape_ratio);  // throws for another q
 }
 
 void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs) {
-  check_flat_start(gs, "fixed engine");
+  check_kernel_method(gs, "fixed engine");
   check_plain_supported(n, w);
   const bool variants = gs.pupil_amplitude ||
                         hls::KernelConfig::relax_word(gs.amplitude_relax) != hls::KernelConfig::kRelaxOne ||
                         gs.escape_ratio != 0.0;
-  if (gs.escape_ratio != 0.0) hls::KernelConfig::escape_shift_of(gs.escape_ratio);  // throws for another q
   if (variants && !hls::find_instance(n, w, true))
     throw std::invalid_argument("fixed engine: the GS variants (--pupil-amplitude " +
                                 std::string(gs.pupil_amplitude ? "on" : "off") + ", --relax " +

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_test_util.hpp"
@@ -105,12 +106,14 @@ TEST_F(Cosim, RefusesAnNWithoutRtlAndBadStalls) {
 TEST_F(Cosim, RefusesWhatTheRtlDoesNotHave) {
   // The tilt start is in the double engine only (docs/architecture.md,
   // section 8); the escape takes q = 2^(-s/2) only.
-  const Result a = nlcwfs({"cosim", "--escape-ratio", "0.9"});
-  EXPECT_EQ(a.rc, 2);
-  EXPECT_TRUE(contains(a.err, "escape ratio = 0.9") && contains(a.err, "allowed q = 2^(-s/2)")) << a.err;
-  const Result b = nlcwfs({"cosim", "--start", "tilt"});
-  EXPECT_EQ(b.rc, 2);
-  EXPECT_TRUE(contains(b.err, "--start tilt") && contains(b.err, "double engine only")) << b.err;
+  const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases{
+      {{"cosim", "--escape-ratio", "0.9"}, {"escape ratio = 0.9", "allowed q = 2^(-s/2)"}},
+      {{"cosim", "--start", "tilt"}, {"--start tilt", "double engine only"}}};
+  for (const auto& [args, says] : cases) {
+    const Result r = nlcwfs(args);
+    EXPECT_EQ(r.rc, 2) << args[1];
+    for (const std::string& s : says) EXPECT_TRUE(contains(r.err, s)) << s << " in\n" << r.err;
+  }
 }
 
 // The escape relaxation in the RTL (rtl/nlcwfs_frame_ctrl.sv): bit-exact

@@ -95,27 +95,26 @@ TEST(GsEscape, IsAVariantTheKernelRefuses) {
   EXPECT_EQ(g.variant_in_use(), "escape_ratio");
 }
 
+// validate() throws for g, naming `says`.
+void expect_refused(const GsConfig& g, const std::string& says) {
+  try {
+    g.validate();
+    FAIL() << "accepted; expected an error naming '" << says << "'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+
 TEST(GsEscape, BadValuesAreRefusedByName) {
   for (double q : {-0.1, 10.5}) {
     GsConfig g;
     g.escape_ratio = q;
-    try {
-      g.validate();
-      FAIL() << "escape ratio " << q << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("escape ratio"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("[0, 10]"), std::string::npos) << e.what();
-    }
+    expect_refused(g, "escape ratio = " + format_g(q) + ": must be in [0, 10]");
   }
   for (double r : {0.0, 2.0}) {
     GsConfig g;
     g.escape_relax = r;
-    try {
-      g.validate();
-      FAIL() << "escape relaxation " << r << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("escape relaxation"), std::string::npos) << e.what();
-    }
+    expect_refused(g, "escape relaxation = " + format_g(r) + ": must be in (0, 2)");
   }
 }
 
