@@ -43,6 +43,7 @@ GsConfig GsConfig::plain_loop() {
   GsConfig g;
   g.pupil_amplitude = false;
   g.amplitude_relax = 1.0;
+  g.escape_ratio = 0.0;
   return g;
 }
 

@@ -53,8 +53,10 @@ struct GsConfig {
   // (change_{k-1} > escape_ratio change_{k-2}), so that a screen on a plateau
   // leaves it; the next loop that falls returns to amplitude_relax. 0: off.
   // In [0, 10]. In the C model and the RTL too (hls::KernelConfig::
-  // relax_escape, rtl/nlcwfs_frame_ctrl.sv), for q = 2^(-s/2).
-  double escape_ratio = 0.0;
+  // relax_escape, rtl/nlcwfs_frame_ctrl.sv), for q = 2^(-s/2). The default
+  // 0.5 is part of the product's method (docs/results.md, "What became
+  // default"); plain_loop() has it off.
+  double escape_ratio = 0.5;
   double escape_relax = 1.5;  // in (0, 2)
   FftBackend fft = FftBackend::kiss;
 

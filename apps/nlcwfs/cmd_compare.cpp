@@ -31,8 +31,10 @@ struct CompareOptions {
   bool sweep = false;
   CLI::Option* dr0 = nullptr;
   CLI::Option* oversample = nullptr;
-  CLI::Option* pupamp = nullptr;  // --pupil-amplitude, --relax: refused with --sweep-bits
+  // --pupil-amplitude, --relax, --escape-ratio: refused with --sweep-bits
+  CLI::Option* pupamp = nullptr;
   CLI::Option* relax = nullptr;
+  CLI::Option* escape = nullptr;
 };
 
 void write_json(const OutputFolder& folder, const std::string& name, const json& j) {
@@ -130,13 +132,16 @@ void run_sweep_command(const CompareOptions& o) {
                                 "other");
   // The width sweep's kernels have no GS variant units: the sweep runs the
   // plain loop on both engines (docs/usage.md, "compare").
-  if (o.pupamp->count() > 0 || o.relax->count() > 0)
-    throw std::invalid_argument(std::string(o.pupamp->count() > 0 ? "--pupil-amplitude" : "--relax") +
+  if (o.pupamp->count() > 0 || o.relax->count() > 0 || o.escape->count() > 0)
+    throw std::invalid_argument(std::string(o.pupamp->count() > 0 ? "--pupil-amplitude"
+                                            : o.relax->count() > 0 ? "--relax"
+                                                                   : "--escape-ratio") +
                                 ": not used with --sweep-bits (the sweep runs the plain loop: its kernels have no "
                                 "GS variant units); allowed: one or the other");
   SensorOptions plain = o.sensor;
   plain.pupil_amplitude = "off";
   plain.relax = 1.0;
+  plain.escape_ratio = 0.0;
   std::vector<double> d_r0s{4, 8};
   std::vector<int> ks{1, 4};
   if (o.dr0->count() > 0) d_r0s = {o.sensor.d_r0};
@@ -200,6 +205,7 @@ void register_compare(CLI::App& app) {
   o->oversample = c->get_option("--oversample");
   o->pupamp = c->get_option("--pupil-amplitude");
   o->relax = c->get_option("--relax");
+  o->escape = c->get_option("--escape-ratio");
   o->out.out = "compare";
   c->callback([o] { o->sweep ? run_sweep_command(*o) : run_compare(*o); });
 }

@@ -91,9 +91,11 @@ void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs)
   if (variants && !hls::find_instance(n, w, true))
     throw std::invalid_argument("fixed engine: the GS variants (--pupil-amplitude " +
                                 std::string(gs.pupil_amplitude ? "on" : "off") + ", --relax " +
-                                format_g(gs.amplitude_relax) + ") are built at the default widths only (18/18/16), "
-                                "not with " + hls::widths_text(w) +
-                                "; allowed: the default widths, or --pupil-amplitude off --relax 1 (the plain loop)");
+                                format_g(gs.amplitude_relax) + ", --escape-ratio " + format_g(gs.escape_ratio) +
+                                ") are built at the default widths only (18/18/16), not with " +
+                                hls::widths_text(w) +
+                                "; allowed: the default widths, or --pupil-amplitude off --relax 1 --escape-ratio 0 "
+                                "(the plain loop)");
 }
 
 Reconstruction reconstruct_screens_fixed(const Simulation& sim, const GsConfig& gs, const hls::FixedWidths& w,

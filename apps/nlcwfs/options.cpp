@@ -42,7 +42,7 @@ void add_sensor_flags(CLI::App* c, SensorOptions& o) {
            "GS: start phase, flat or tilt (the tilt of the planes' intensity centroids; double engine only)");
   add_real(c, "--escape-ratio", o.escape_ratio,
            "GS: run a loop at --escape-relax when the last change fell by less than this factor (0: off; "
-           "double engine only)",
+           "the fixed engine and cosim take 2^(-s/2): 1, 0.7071, 0.5, 0.3536, ...)",
            Bounds::at_least(0.0, 10.0));
   add_real(c, "--escape-relax", o.escape_relax, "GS: the relaxation of an escape loop, in (0, 2)",
            Bounds::positive(2.0));

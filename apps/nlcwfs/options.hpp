@@ -62,7 +62,7 @@ struct SensorOptions {
   std::string pupil_amplitude = "on";         // GsConfig::pupil_amplitude: on or off
   double relax = GsConfig::kDefaultRelax;     // GsConfig::amplitude_relax, in (0, 2)
   std::string start = "flat";                 // GsConfig::start: flat or tilt
-  double escape_ratio = 0.0;                  // GsConfig::escape_ratio, 0 (off) or in (0, 10]
+  double escape_ratio = GsConfig{}.escape_ratio;  // GsConfig::escape_ratio, 0 (off) or in (0, 10]
   double escape_relax = GsConfig{}.escape_relax;  // GsConfig::escape_relax, in (0, 2)
   std::string fft = kDefaultFft;
   double L0 = 0.0;              // 0: Kolmogorov

@@ -12,6 +12,7 @@
 // Vector file (text, one record per line, numbers in decimal):
 //   config planes max_iter crop_lo crop_hi n_pupil tol_sq_n inv_npupil
 //   variants pupil_amplitude relax   the GS variants: 0 or 1, the Q1.16 word
+//   escape relax_escape escape_shift the escape relaxation: its Q1.16 word (0: off), the shift
 //   twiddle k re im            N/2 lines, raw words of fixed<18, 2>
 //   transfer s i re im         (planes + 1) N lines, bit-reversed bins
 //   pupil a bit                N^2 lines
@@ -76,6 +77,10 @@ int main(int argc, char** argv) {
       if (std::fscanf(f, "%d %u", &pupamp, &relax) != 2) break;
       cfg.pupil_amplitude = pupamp != 0;
       cfg.relax = relax;
+    } else if (!std::strcmp(key, "escape")) {
+      unsigned word = 0;
+      if (std::fscanf(f, "%u %d", &word, &cfg.escape_shift) != 2) break;
+      cfg.relax_escape = word;
     } else if (!std::strcmp(key, "twiddle") && std::fscanf(f, "%lld %lld %lld", &a, &b, &c) == 3) {
       g_twiddle[a] = coef(b, c);
     } else if (!std::strcmp(key, "transfer") && std::fscanf(f, "%lld %lld %lld %lld", &a, &b, &c, &d) == 4) {

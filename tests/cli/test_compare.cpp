@@ -23,8 +23,12 @@ using namespace nlcwfs::cli_test;
 
 namespace {
 
-// The N = 32 hardware configuration: the kernel tables of default_dr4.
-const std::vector<std::string> kTiny = kN32Dr4 + std::vector<std::string>{"--oversample", "1", "--screens", "2", "--max-iter", "5"};
+// The N = 32 hardware configuration: the kernel tables of default_dr4. Both
+// screens converge within the default 20 loops (seed 2 takes 12 and 13), so
+// the engines are compared on converged screens: cut at 5 loops, seed 2 is
+// mid-descent, where the escape loops of the two engines part (79 against
+// 98 nm at 5 loops).
+const std::vector<std::string> kTiny = kN32Dr4 + std::vector<std::string>{"--oversample", "1", "--screens", "2"};
 
 std::set<std::string> keys(const json& j) {
   std::set<std::string> k;

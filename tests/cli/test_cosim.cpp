@@ -64,7 +64,7 @@ TEST_F(Cosim, JsonKeysAndTheCycleModel) {
 // The opt-out runs the plain loop on the plain N = 32 top: the cycle numbers
 // of the plain kernel, bit-exact against its C model.
 TEST_F(Cosim, PlainLoopOptOutRunsThePlainTop) {
-  const Result r = nlcwfs({"cosim", "--json", "--pupil-amplitude", "off", "--relax", "1"});
+  const Result r = nlcwfs({"cosim", "--json", "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0"});
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
@@ -120,10 +120,10 @@ TEST_F(Cosim, RefusesWhatTheRtlDoesNotHave) {
 // against the C model on free-running frames (no tolerance stop), where
 // loops escape, and the frames differ from the ones without it.
 TEST_F(Cosim, TheEscapeRelaxationIsBitExact) {
-  const std::vector<std::string> free_run{"cosim", "--json", "--screens", "3", "--tol", "0", "--max-iter", "12"};
-  std::vector<std::string> with = free_run;
-  with.insert(with.end(), {"--escape-ratio", "0.5"});
-  const Result a = nlcwfs(free_run), b = nlcwfs(with);
+  const std::vector<std::string> with{"cosim", "--json", "--screens", "3", "--tol", "0", "--max-iter", "12"};
+  std::vector<std::string> without = with;
+  without.insert(without.end(), {"--escape-ratio", "0"});
+  const Result a = nlcwfs(without), b = nlcwfs(with);
   ASSERT_EQ(a.rc, 0) << a.err;
   ASSERT_EQ(b.rc, 0) << b.err;
   const json ja = json::parse(a.out), jb = json::parse(b.out);

@@ -67,7 +67,7 @@ TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
   EXPECT_EQ(k["rms_wfe_nm"], j["rms_wfe_nm"]);
   EXPECT_EQ(k["iterations"], j["iterations"]);
   // The plain loop runs on the plain 4-lane top.
-  const Result plain = nlcwfs({"cosim", "--json", "--lanes", "4", "--pupil-amplitude", "off", "--relax", "1"});
+  const Result plain = nlcwfs({"cosim", "--json", "--lanes", "4", "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0"});
   ASSERT_EQ(plain.rc, 0) << plain.err;
   const json p = json::parse(plain.out);
   EXPECT_EQ(p["variant_units"], false);

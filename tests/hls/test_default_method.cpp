@@ -24,19 +24,22 @@ namespace nlcwfs {
 namespace hls {
 namespace {
 
-TEST(DefaultMethod, DoubleModelDefaultsArePupilAmplitudeAndRelax) {
+TEST(DefaultMethod, DoubleModelDefaultsArePupilAmplitudeRelaxAndEscape) {
   const GsConfig g;
   EXPECT_TRUE(g.pupil_amplitude);
   EXPECT_EQ(g.amplitude_relax, GsConfig::kDefaultRelax);
   EXPECT_NE(GsConfig::kDefaultRelax, 1.0);
-  // Only the kernel's two variants: the fixed engine can run the default.
+  EXPECT_EQ(g.escape_ratio, 0.5);
+  // Only the kernel's three variants: the fixed engine can run the default.
   GsConfig others = g;
   others.pupil_amplitude = false;
   others.amplitude_relax = 1.0;
+  others.escape_ratio = 0.0;
   EXPECT_EQ(others.variant_in_use(), "");
   const GsConfig plain = GsConfig::plain_loop();
   EXPECT_FALSE(plain.pupil_amplitude);
   EXPECT_EQ(plain.amplitude_relax, 1.0);
+  EXPECT_EQ(plain.escape_ratio, 0.0);
   EXPECT_EQ(plain.variant_in_use(), "");
 }
 

@@ -1,7 +1,7 @@
 // The escape relaxation in the C model (KernelConfig::relax_escape and
 // escape_shift, hls/reconstruct.hpp; docs/results.md, "The tilt start and
-// the escape relaxation"): at the loop's own relaxation it is the default
-// kernel bit for bit; it changes the frame exactly from the first loop whose
+// the escape relaxation"): at the loop's own relaxation it is the kernel
+// without it, bit for bit; it changes the frame exactly from the first loop whose
 // last metric failed to fall to a quarter (q = 0.5); the host maps only
 // ratios q = 2^(-s/2) (bad words: test_hls_config.cpp).
 #include <gtest/gtest.h>
@@ -30,13 +30,14 @@ KernelResult run_escape(const test::Case& c, const GsConfig& gs) {
 }
 
 GsConfig free_run() {
-  GsConfig g;  // the default method, no tolerance stop
+  GsConfig g;  // the default method without its escape, no tolerance stop
+  g.escape_ratio = 0.0;
   g.tol = 0.0;
   g.max_iter = 12;
   return g;
 }
 
-TEST(HlsEscape, AtTheLoopsOwnRelaxationItIsTheDefaultKernelBitForBit) {
+TEST(HlsEscape, AtTheLoopsOwnRelaxationItIsTheKernelWithoutItBitForBit) {
   const test::Case c = test::make_case(4.0, 4, 7);
   GsConfig same = free_run();
   same.escape_ratio = 0.5;

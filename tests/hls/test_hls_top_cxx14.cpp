@@ -79,6 +79,7 @@ TEST(HlsTopCxx14, WritesVitisVectors) {
   std::fprintf(o, "config %d %d %d %d %d %llu %llu\n", c.planes, c.max_iter, c.crop_lo, c.crop_hi, c.n_pupil,
                static_cast<unsigned long long>(c.tol_sq_n), static_cast<unsigned long long>(c.inv_npupil));
   std::fprintf(o, "variants %d %u\n", c.pupil_amplitude ? 1 : 0, static_cast<unsigned>(c.relax));
+  std::fprintf(o, "escape %u %d\n", static_cast<unsigned>(c.relax_escape), c.escape_shift);
   for (std::size_t k = 0; k < f.tables.twiddle_re.size(); ++k)
     std::fprintf(o, "twiddle %zu %lld %lld\n", k, static_cast<long long>(f.tables.twiddle_re[k]),
                  static_cast<long long>(f.tables.twiddle_im[k]));

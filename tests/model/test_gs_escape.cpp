@@ -32,9 +32,21 @@ int escapes_in(const GsResult& r, double q) {
   return n;
 }
 
-TEST(GsEscape, OffIsTheDefaultLoopBitForBit) {
-  GsConfig base, off;
-  off.escape_ratio = 0.0;
+// The escape is part of the default method (GsConfig{}.escape_ratio = 0.5);
+// `base` is the default method without it.
+GsConfig without_escape() {
+  GsConfig g;
+  g.escape_ratio = 0.0;
+  return g;
+}
+
+TEST(GsEscape, IsOnByDefaultAndOffInThePlainLoop) {
+  EXPECT_EQ(GsConfig{}.escape_ratio, 0.5);
+  EXPECT_EQ(GsConfig::plain_loop().escape_ratio, 0.0);
+}
+
+TEST(GsEscape, OffIsTheLoopWithoutItBitForBit) {
+  GsConfig base = without_escape(), off = without_escape();
   off.escape_relax = 1.7;  // unused when off
   const GsResult a = run(base), b = run(off);
   EXPECT_TRUE((a.field == b.field).all());
@@ -42,7 +54,7 @@ TEST(GsEscape, OffIsTheDefaultLoopBitForBit) {
 }
 
 TEST(GsEscape, EscapeAtTheLoopsOwnRelaxationChangesNothingButTheCount) {
-  GsConfig base, same;
+  GsConfig base = without_escape(), same = without_escape();
   base.tol = same.tol = 0.0;
   base.max_iter = same.max_iter = 10;
   same.escape_ratio = 0.5;
@@ -74,7 +86,7 @@ void expect_escape_frees(std::uint64_t seed, GsStart start) {
   const Design d = design_sensor(in);
   const SensorSetup s = sensor_from_design(d, in);
   const Measurement m = simulate_screen_measurement(s, 4, d.r0, seed);
-  GsConfig without;
+  GsConfig without = without_escape();
   without.start = start;
   GsConfig with = without;
   with.escape_ratio = 0.5;
