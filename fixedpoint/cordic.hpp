@@ -1,7 +1,8 @@
 // CORDIC, bit-accurate and templated on widths: vectoring (with leading-zero
 // pre-normalisation) returning direction bits and magnitude, rotation that
 // reuses those direction bits, and the angle of the direction bits in turns
-// (atan2). This is the amplitude-replacement unit (docs/architecture.md, "The tail unit"):
+// (atan2), and the direction bits of a rotation by a given angle (rotation
+// mode, for the tilt start). This is the amplitude-replacement unit (docs/architecture.md, "The tail unit"):
 //     dirs = cordic_vector<N, G>(U).dirs;            // phase of U, as N+1 bits
 //     U'   = cordic_rotate<N, G, Out>(A, dirs);      // A e^{i phase(U)}
 // with A = sqrt(I) / K_N from fixedpoint/sqrt.hpp (gain folded in), and
@@ -211,6 +212,31 @@ constexpr Angle cordic_angle(const CordicDirections<N>& dirs) {
   }
   const std::int64_t rounded = GZ == 0 ? z : ((z >> GZ) + ((z >> (GZ - 1)) & 1));
   return nlcwfs::from_raw<Angle>(rounded);  // from_raw keeps WA bits: the turn wraps
+}
+
+// The direction bits of a rotation by a given angle (CORDIC rotation mode,
+// the angle path only): z, B-bit turns in [-2^(B-1), 2^(B-1)). Outside a
+// quarter turn the half-turn pre-rotation is taken (flip, z -= 1/2 turn);
+// then step i turns counter-clockwise (d_i = 1) while z >= 0 and subtracts
+// its angle atan(2^-i), else the other way. cordic_rotate(A, dirs) is then
+// A K_N e^{i angle} to within the residual z of the last step, and
+// cordic_angle<Angle, N, B - WA>(dirs) the angle again. Adds only.
+template <int N, int B>
+constexpr CordicDirections<N> cordic_directions_of(std::int64_t z) {
+  static_assert(B >= 3 && B <= 60, "cordic_directions_of: 3 <= B <= 60");
+  constexpr auto table = cordic_angle_table<N, B>();
+  constexpr std::int64_t kQuarter = std::int64_t(1) << (B - 2), kHalf = std::int64_t(1) << (B - 1);
+  NLCWFS_HLS_INLINE
+  CordicDirections<N> d;
+  d.flip = z >= kQuarter || z < -kQuarter;
+  if (d.flip) z += z >= 0 ? -kHalf : kHalf;
+  for (int i = 0; i < N; ++i) {
+    NLCWFS_HLS_UNROLL
+    const bool ccw = z >= 0;
+    if (ccw) d.bits |= std::uint64_t(1) << i;
+    z += ccw ? -table[i] : table[i];
+  }
+  return d;
 }
 
 // atan2(y, x) / (2 pi) in turns.

@@ -21,8 +21,11 @@
 //             + kMeanLatency        the serial 1/n_pupil multiply for a0
 //             + kA0Latency          the serial square root of the mean
 //             + kA0GainLatency      a0 / K_n (variant units only, else 0)
+//             + 2 P kTiltStepClocks with the tilt start: the centroid slopes
 //   unload    = N^2 / L + kUnloadLatency   phase words out, L per clock, after one read clock
 //   frame     = load + iterations * iteration + unload
+//             + kTiltLatency        with the tilt start: the rotator, in the
+//                                   frame's first pass (hls/tilt.hpp)
 //   latency   = frame - P N^2 / L   from the clock of the last input word to
 //                                   that of the last phase word
 //   throughput = f / frame          frames per second at clock f: one frame
@@ -48,12 +51,21 @@ struct CycleModel {
   int sqrt_latency = 0, mean_latency = 0, a0_latency = 0, unload_latency = 0;
   int a0_gain_latency = 0;
   int lanes = 1;
+  int tilt_step = 0, tilt_latency = 0;  // the tilt start's (0: a kernel without it)
+  bool tilt = false;                    // KernelConfig::tilt_start
 
   template <class P>
   static constexpr CycleModel of(int planes) {
     return CycleModel{P::N,           P::kLog2N,          planes,          P::kMulLatency,
                       P::kTwiddleStages, P::kTailLatency, P::kSqrtLatency, P::kMeanLatency,
-                      P::kA0Latency,  P::kUnloadLatency,  P::kA0GainLatency, P::kLanes};
+                      P::kA0Latency,  P::kUnloadLatency,  P::kA0GainLatency, P::kLanes,
+                      P::kTiltStepClocks, P::kTiltLatency,    false};
+  }
+  // The same kernel running a frame with the tilt start on or off.
+  constexpr CycleModel with_tilt(bool on) const {
+    CycleModel m = *this;
+    m.tilt = on;
+    return m;
   }
   constexpr std::int64_t samples() const { return std::int64_t(n) * n / lanes; }  // clocks of one plane's words
   constexpr std::int64_t pass() const {
@@ -62,10 +74,14 @@ struct CycleModel {
   }
   constexpr std::int64_t iteration() const { return 2 * (planes + 1) * pass(); }
   constexpr std::int64_t load() const {
-    return planes * samples() + sqrt_latency + mean_latency + a0_latency + a0_gain_latency;
+    return planes * samples() + sqrt_latency + mean_latency + a0_latency + a0_gain_latency +
+           (tilt ? 2 * planes * tilt_step : 0);
   }
+  constexpr std::int64_t first_pass_extra() const { return tilt ? tilt_latency : 0; }
   constexpr std::int64_t unload() const { return samples() + unload_latency; }
-  constexpr std::int64_t frame(int iterations) const { return load() + iterations * iteration() + unload(); }
+  constexpr std::int64_t frame(int iterations) const {
+    return load() + iterations * iteration() + (iterations > 0 ? first_pass_extra() : 0) + unload();
+  }
   constexpr std::int64_t latency(int iterations) const { return frame(iterations) - planes * samples(); }
   constexpr double bound() const { return 2.0 * (planes + 1) * double(n) * n / lanes; }
   constexpr double efficiency() const { return bound() / double(iteration()); }

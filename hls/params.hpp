@@ -198,6 +198,20 @@ struct Params {
   static constexpr int kA0GainLatency = VariantUnits ? kGainBits + 1 : 0;
   // Unload: one clock of phase-memory read before the first word.
   static constexpr int kUnloadLatency = 1;
+  // The tilt start (variant units; hls/tilt.hpp, docs/architecture.md
+  // section 4, "The tilt start"). After the load, per plane and axis, one
+  // serial restoring division of the first moment by the plane's sum (a
+  // centroid of kTiltCentroidFrac fraction bits: |c| <= N/2, so
+  // kLog2N + kTiltCentroidFrac quotient bits, one a clock), one clock to
+  // take the operands and one to multiply by the plane's weight and add:
+  // kTiltStepClocks each, 2 P of them. The first row pass of the frame then
+  // reads its samples through the rotator: the two angle products, the
+  // rounding and the half-turn choice, CordicIters rotation steps and the
+  // output conversion, kTiltLatency clocks that pass alone adds.
+  static constexpr int kTiltCentroidFrac = 16;
+  static constexpr int kTiltQuotientBits = kLog2N + kTiltCentroidFrac;
+  static constexpr int kTiltStepClocks = kTiltQuotientBits + 2;
+  static constexpr int kTiltLatency = VariantUnits ? CordicIters + 4 : 0;
 };
 
 // Named instances: a positional list such as Params<64, 18, 18, 8> is easy to
@@ -217,7 +231,7 @@ using TopParams = VariantParams<128>;  // the synthesis top, hls/top.cpp: the de
 
 // ---------------------------------------------------------------- config --
 // Convergence threshold and 1/n_pupil are generated words (hls/gen/).
-enum class ConfigRule { ok, planes, max_iter, crop, n_pupil, inv_npupil, relax, escape, no_variant_units };
+enum class ConfigRule { ok, planes, max_iter, crop, n_pupil, inv_npupil, relax, escape, tilt, no_variant_units };
 
 struct KernelConfig {
   int planes = 0;                // P, 1..kMaxPlanes
@@ -242,13 +256,33 @@ struct KernelConfig {
   // (rtl/nlcwfs_frame_ctrl.sv).
   std::uint32_t relax_escape = 0;
   int escape_shift = 2;  // 0..63
+  // The tilt start (docs/architecture.md section 4, "The tilt start";
+  // GsConfig::start, hls/tilt.hpp): the first pass reads a0 e^{i 2 pi
+  // (g_x (c - N/2) + g_y (r - N/2))} on the pupil instead of a0, with the
+  // slopes g = sum_p tilt_weight[p] centroid_p of the planes' intensity
+  // centroids in the detector window. tilt_weight[p], turns per pixel^2
+  // with kTiltWeightFrac fraction bits, |word| < 2^kTiltWeightBits (host:
+  // dx^2 (z_p - z_mean) / (lambda sum (z - z_mean)^2), tilt_weight_word).
+  bool tilt_start = false;
+  std::int64_t tilt_weight[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
   static constexpr int kInvNpupilFrac = 40;
   static constexpr std::uint64_t kInvNpupilMax = (std::uint64_t(1) << (kInvNpupilFrac + 1)) - 1;
   static constexpr int kRelaxFrac = 16;
   static constexpr std::uint32_t kRelaxOne = std::uint32_t(1) << kRelaxFrac;
   static constexpr std::uint32_t kRelaxMax = (std::uint32_t(1) << (kRelaxFrac + 1)) - 1;
-  constexpr bool variant_in_use() const { return pupil_amplitude || relax != kRelaxOne || relax_escape != 0; }
+  static constexpr int kTiltWeights = 8;  // >= every Params::kMaxPlanes (hls/tilt.hpp asserts it)
+  static constexpr int kTiltWeightFrac = 40;
+  static constexpr int kTiltWeightBits = 38;  // |weight| < 2^-2 turn per pixel^2: the product with a centroid fits 63 bits
+  constexpr bool tilt_weights_ok() const {
+    for (int p = 0; p < kTiltWeights; ++p)
+      if (tilt_weight[p] >= (std::int64_t(1) << kTiltWeightBits) || tilt_weight[p] <= -(std::int64_t(1) << kTiltWeightBits))
+        return false;
+    return true;
+  }
+  constexpr bool variant_in_use() const {
+    return pupil_amplitude || relax != kRelaxOne || relax_escape != 0 || tilt_start;
+  }
 
   // The first violated rule (ConfigRule::ok if none). n: the kernel's N;
   // max_planes, max_iters, variant_units: Params::kMaxPlanes /
@@ -263,6 +297,7 @@ struct KernelConfig {
            : (inv_npupil == 0 || inv_npupil > kInvNpupilMax)   ? ConfigRule::inv_npupil
            : (relax == 0 || relax > kRelaxMax)                 ? ConfigRule::relax
            : (relax_escape > kRelaxMax || escape_shift < 0 || escape_shift > 63) ? ConfigRule::escape
+           : !tilt_weights_ok()                                ? ConfigRule::tilt
            : (variant_in_use() && !variant_units)              ? ConfigRule::no_variant_units
                                                                : ConfigRule::ok;
   }
@@ -298,13 +333,24 @@ struct KernelConfig {
         throw std::invalid_argument("hls kernel: escape relax word = " + std::to_string(relax_escape) +
                                     ", escape shift = " + std::to_string(escape_shift) +
                                     ": allowed a word 0 (off) or 1..2^17-1 and a shift 0..63");
+      case ConfigRule::tilt:
+        for (int p = 0; p < kTiltWeights; ++p)
+          if (tilt_weight[p] >= (std::int64_t(1) << kTiltWeightBits) ||
+              tilt_weight[p] <= -(std::int64_t(1) << kTiltWeightBits))
+            throw std::invalid_argument("hls kernel: tilt weight " + std::to_string(p) + " = " +
+                                        std::to_string(tilt_weight[p]) + ": allowed |word| < 2^" +
+                                        std::to_string(kTiltWeightBits) + " (" + std::to_string(kTiltWeightFrac) +
+                                        " fraction bits: a weight below 1/4 turn per pixel^2)");
+        return;
       case ConfigRule::no_variant_units:
         throw std::invalid_argument(std::string("hls kernel: ") +
                                     (pupil_amplitude    ? std::string("pupil_amplitude")
+                                     : tilt_start        ? std::string("tilt start")
                                      : relax_escape != 0 ? "escape relax word = " + std::to_string(relax_escape)
                                                          : "relax word = " + std::to_string(relax)) +
                                     ": this kernel has no GS variant units (Params::kVariantUnits); allowed: "
-                                    "pupil_amplitude off, relax = 2^16 (r = 1) and escape relax word 0");
+                                    "pupil_amplitude off, relax = 2^16 (r = 1), escape relax word 0 and the "
+                                    "flat start");
     }
   }
   template <class P>
@@ -329,6 +375,16 @@ struct KernelConfig {
                                   ": the kernel compares the metric with the last one shifted right by s bits; "
                                   "allowed q = 2^(-s/2), s = 0..63 (1, 0.70710678, 0.5, 0.35355339, 0.25, ...)");
     return static_cast<int>(r);
+  }
+  // The weight word of w turns per pixel^2 (nearest); throws where it does
+  // not fit kTiltWeightBits.
+  static std::int64_t tilt_weight_word(double w) {
+    const double x = std::nearbyint(std::ldexp(w, kTiltWeightFrac));
+    if (!(std::abs(x) < std::ldexp(1.0, kTiltWeightBits)))
+      throw std::invalid_argument("hls kernel: tilt weight = " + std::to_string(w) +
+                                  " turns per pixel^2: allowed |w| < 2^-2 (the planes are too close to the pupil "
+                                  "for the centroid slope's word)");
+    return static_cast<std::int64_t>(x);
   }
 #endif
 };

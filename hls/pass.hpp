@@ -45,6 +45,7 @@
 #include "hls/stream.hpp"
 #include "hls/tables.hpp"
 #include "hls/tail.hpp"
+#include "hls/tilt.hpp"
 
 #ifndef __SYNTHESIS__
 #include <stdexcept>
@@ -74,6 +75,8 @@ struct PassInputs {
   bool pupil_amplitude = false;
   typename P::Amp a0_gain = typename P::Amp(0);
   std::uint32_t relax = KernelConfig::kRelaxOne;
+  bool tilt = false;      // from_init reads a0 e^{i tilt} through the rotator (hls/tilt.hpp)
+  TiltSlope tilt_slope;
 };
 
 // The pass inputs of transfer step `step` from a whole table set.
@@ -135,8 +138,10 @@ class PassEngine {
     tc.pupil_amplitude = in.pupil_amplitude;
     tc.a0_gain = in.a0_gain;
     tc.relax = in.relax;
+    // The frame's first pass with the tilt start reads through the rotator.
+    const bool rotator = P::kVariantUnits && spec.from_init && in.tilt;
 #ifndef __SYNTHESIS__
-    const long budget = kPassClocks + 16;
+    const long budget = kPassClocks + (rotator ? P::kTiltLatency : 0) + 16;
 #endif
   NLCWFS_HLS_LOOP(pass_loop)
     while (written < kSamples) {
@@ -190,20 +195,30 @@ class PassEngine {
         if (v) ++mul_count;
       }
       for (int l = 0; l < kL; ++l) dif_[l].step(in.twiddle, sat[l]);
-      // reader: lane l reads its line's pixel from its own bank
-      if (read < tokens) {
+      // reader: lane l reads its line's pixel from its own bank; in the
+      // rotator's pass every token (flush ones too) goes through it.
+      {
+        const bool rv = read < tokens;
         for (int l = 0; l < kL; ++l) {
           DataC x;
-          if (read < kSamples) {
+          if (rv && read < kSamples) {
             const LanePixel<P> px = LanePixel<P>::of(read, l, spec.columns);
-            if (spec.from_init)
-              x = in.pupil[px.row * kN + px.col] ? DataC(in.a0, Data(0)) : DataC();
-            else
+            if (spec.from_init) {
+              const bool pupil = in.pupil[px.row * kN + px.col] != 0;
+              x = rotator ? tilt_sample<P>(in.tilt_slope, px.row, px.col, pupil, in.a0_gain, sat[l])
+                          : pupil ? DataC(in.a0, Data(0)) : DataC();
+            } else {
               x = mem.frame[Banks::index(px.row, px.col)];
+            }
           }
-          dif_[l].in.put(x);
+          if (rotator) {
+            DataC o;
+            if (rotator_line_[l].shift(rv, x, o)) dif_[l].in.put(o);
+          } else if (rv) {
+            dif_[l].in.put(x);
+          }
         }
-        ++read;
+        if (rv) ++read;
       }
     }
     std::uint64_t total = 0;
@@ -252,10 +267,12 @@ class PassEngine {
       dit_[l].reset();
       mul_line_[l].reset();
       tail_line_[l].reset();
+      rotator_line_[l].reset();
     }
   }
 
-  // One chain per lane: DIF -> MUL -> DIT -> TAIL.
+  // One chain per lane: [ROTATOR ->] DIF -> MUL -> DIT -> TAIL.
+  LatencyLine<DataC, P::kTiltLatency> rotator_line_[kL];
   DifChain<P> dif_[kL];
   LatencyLine<SpectrumC, P::kMulLatency> mul_line_[kL];
   DitChain<P> dit_[kL];

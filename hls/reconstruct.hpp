@@ -24,6 +24,9 @@
 //           variant units (Params::kVariantUnits) also a0 / K_n for the
 //           pupil-amplitude reset: a serial multiply by the 1/K_n word (one
 //           bit per clock) and a rounding, kA0GainLatency.
+//   tilt:   with tilt_start (variant units), the slopes of the planes'
+//           intensity centroids, from moment sums the load keeps per plane
+//           (hls/tilt.hpp): 2 P kTiltStepClocks.
 //   loop:   for it < max_iter:
 //             for k < P: row pass (step k), column pass (step k, replace
 //                        the amplitude with plane k's inside the window)
@@ -32,7 +35,8 @@
 //                        with pupil_amplitude, a0 along the angle on the pupil)
 //             metric -> metric stream; stop when metric < tol_sq_n
 //           The first row pass of the frame reads a0 on the pupil (flat
-//           phase) instead of the buffer.
+//           phase) instead of the buffer; with tilt_start a0 e^{i tilt}
+//           through the rotator, kTiltLatency clocks more in that pass.
 //   unload: the last loop's pupil angles (16-bit turns, 0 outside the pupil),
 //           row-major, L per clock after one read clock, TLAST on the last.
 // Memories: L banks each (hls/banks.hpp); the lanes change the clocks, never
@@ -56,6 +60,7 @@
 #include "hls/pass.hpp"
 #include "hls/stream.hpp"
 #include "hls/tables.hpp"
+#include "hls/tilt.hpp"
 
 namespace nlcwfs {
 namespace hls {
@@ -115,7 +120,7 @@ struct AmpWrite {
 // boundary.
 template <class P, class InStream, class Probe>
 bool load_planes(InStream& intensity, const KernelTables<P>& t, Memories<P>& mem, SaturationCounter& sat,
-                 std::uint64_t& sum, Status& st, Probe& probe) {
+                 std::uint64_t& sum, TiltSums& tilt, Status& st, Probe& probe) {
   constexpr int kL = P::kLanes;
   const KernelConfig& cfg = *t.config;
   LatencyLine<AmpWrite<P>, P::kSqrtLatency> sqrt_line[kL];
@@ -150,10 +155,12 @@ NLCWFS_HLS_LOOP(load_loop)
         in[l].addr = BanksOf<P>::index(y, x);
         in[l].amp = fx::fixed_sqrt_gain<typename P::Amp, P::kSqrtGuard>(
             nlcwfs::from_raw<typename P::Intensity>(word), t.inv_gain, &sat);
+        const bool in_window = y >= cfg.crop_lo && y < cfg.crop_hi && x >= cfg.crop_lo && x < cfg.crop_hi;
         if (plane == 0) {
-          if (y >= cfg.crop_lo && y < cfg.crop_hi && x >= cfg.crop_lo && x < cfg.crop_hi) sum += word;
+          if (in_window) sum += word;
           mem.phase[in[l].addr] = typename P::Angle(0);
         }
+        if (P::kVariantUnits && in_window) tilt.add(plane, word, y - P::N / 2, x - P::N / 2);
         if (++a == P::kPixels) {
           a = 0;
           ++plane;
@@ -279,7 +286,8 @@ std::uint64_t reconstruct(InStream& intensity, OutStream& phase_out, MetricOut& 
   }
   SaturationCounter sat;
   std::uint64_t sum = 0;
-  if (!detail::load_planes<P>(intensity, t, mem, sat, sum, st, probe)) return st.pack();
+  TiltSums tilt_sums;
+  if (!detail::load_planes<P>(intensity, t, mem, sat, sum, tilt_sums, st, probe)) return st.pack();
   const typename P::Data a0 = detail::start_amplitude<P>(sum, cfg.inv_npupil, sat, probe);  // exact: same LSB, < 1/2
 
   PassEngine<P> engine;
@@ -292,6 +300,10 @@ std::uint64_t reconstruct(InStream& intensity, OutStream& phase_out, MetricOut& 
   in.pupil_amplitude = cfg.pupil_amplitude;
   in.relax = cfg.relax;
   if (P::kVariantUnits) in.a0_gain = detail::start_amplitude_gain<P>(typename P::Amp(a0), t.inv_gain, sat, probe);
+  if (P::kVariantUnits && cfg.tilt_start) {
+    in.tilt = true;
+    in.tilt_slope = tilt_slope<P>(tilt_sums, cfg, probe);
+  }
   std::uint64_t m1 = 0, m2 = 0;  // the metrics of the last two loops, for the escape relaxation
 NLCWFS_HLS_LOOP(frame_loop)
   for (int it = 0; it < cfg.max_iter; ++it) {

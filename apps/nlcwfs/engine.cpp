@@ -75,27 +75,27 @@ void check_plain_supported(int n, const hls::FixedWidths& w) {
 
 }  // namespace
 
-void check_kernel_method(const GsConfig& gs, const std::string& who) {
-  if (gs.start != GsStart::flat)
-    throw std::invalid_argument(who + ": --start tilt is in the double engine only (the kernel and the RTL start "
-                                "flat: docs/architecture.md, section 8); allowed: --start flat");
+void check_kernel_method(const GsConfig& gs, const std::string& who, bool rtl) {
+  if (rtl && gs.start != GsStart::flat)
+    throw std::invalid_argument(who + ": --start tilt is in the double engine and the C model (--engine fixed), "
+                                "not yet in the RTL (docs/architecture.md, section 8); allowed: --start flat");
   if (gs.escape_ratio != 0.0) hls::KernelConfig::escape_shift_of(gs.escape_ratio);  // throws for another q
 }
 
 void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs) {
-  check_kernel_method(gs, "fixed engine");
+  check_kernel_method(gs, "fixed engine", false);
   check_plain_supported(n, w);
   const bool variants = gs.pupil_amplitude ||
                         hls::KernelConfig::relax_word(gs.amplitude_relax) != hls::KernelConfig::kRelaxOne ||
-                        gs.escape_ratio != 0.0;
+                        gs.escape_ratio != 0.0 || gs.start != GsStart::flat;
   if (variants && !hls::find_instance(n, w, true))
     throw std::invalid_argument("fixed engine: the GS variants (--pupil-amplitude " +
                                 std::string(gs.pupil_amplitude ? "on" : "off") + ", --relax " +
                                 format_g(gs.amplitude_relax) + ", --escape-ratio " + format_g(gs.escape_ratio) +
-                                ") are built at the default widths only (18/18/16), not with " +
+                                ", --start " + (gs.start == GsStart::flat ? "flat" : "tilt") + ") are built at the default widths only (18/18/16), not with " +
                                 hls::widths_text(w) +
                                 "; allowed: the default widths, or --pupil-amplitude off --relax 1 --escape-ratio 0 "
-                                "(the plain loop)");
+                                "--start flat (the plain loop)");
 }
 
 Reconstruction reconstruct_screens_fixed(const Simulation& sim, const GsConfig& gs, const hls::FixedWidths& w,

@@ -110,6 +110,23 @@ TableSpec table_spec(const SensorSetup& setup, const GsConfig& config, const Fix
   return t;
 }
 
+std::vector<double> tilt_weights(const SensorSetup& setup) {
+  const std::size_t p = setup.planes.size();
+  if (p > std::size_t(KernelConfig::kTiltWeights))
+    throw std::invalid_argument("hls host: tilt start with " + std::to_string(p) + " planes: the kernel holds " +
+                                std::to_string(KernelConfig::kTiltWeights) + " weights");
+  double z_mean = 0.0, szz = 0.0;
+  for (double z : setup.planes) z_mean += z / double(p);
+  for (double z : setup.planes) szz += (z - z_mean) * (z - z_mean);
+  if (!(szz > 0.0))
+    throw std::invalid_argument("hls host: tilt start: the planes must lie at two distances at least (a line "
+                                "through the centroids needs them)");
+  std::vector<double> w(p);
+  const double dx = setup.grid.dx;
+  for (std::size_t k = 0; k < p; ++k) w[k] = dx * dx * (setup.planes[k] - z_mean) / (setup.grid.wavelength * szz);
+  return w;
+}
+
 TableWords host_tables(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths) {
   TableWords t = generate_tables(table_spec(setup, config, widths));
   t.config.pupil_amplitude = config.pupil_amplitude;
@@ -117,6 +134,11 @@ TableWords host_tables(const SensorSetup& setup, const GsConfig& config, const F
   if (config.escape_ratio != 0.0) {
     t.config.escape_shift = KernelConfig::escape_shift_of(config.escape_ratio);
     t.config.relax_escape = KernelConfig::relax_word(config.escape_relax);
+  }
+  if (config.start == GsStart::centroid_tilt) {
+    t.config.tilt_start = true;
+    const std::vector<double> w = tilt_weights(setup);
+    for (std::size_t p = 0; p < w.size(); ++p) t.config.tilt_weight[p] = KernelConfig::tilt_weight_word(w[p]);
   }
   return t;
 }
@@ -132,19 +154,20 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
   others.pupil_amplitude = false;
   others.amplitude_relax = 1.0;
   others.escape_ratio = 0.0;
+  others.start = GsStart::flat;
   if (!others.variant_in_use().empty())
     throw std::invalid_argument("hls host: the GS variant '" + others.variant_in_use() +
-                                "' is not in the fixed-point kernel; allowed: pupil_amplitude, amplitude_relax and "
-                                "escape_ratio (the others at their default value)");
+                                "' is not in the fixed-point kernel; allowed: pupil_amplitude, amplitude_relax, "
+                                "escape_ratio and start (the others at their default value)");
   const std::uint32_t relax = KernelConfig::relax_word(config.amplitude_relax);
-  const bool variant_units =
-      config.pupil_amplitude || relax != KernelConfig::kRelaxOne || config.escape_ratio != 0.0;
+  const bool variant_units = config.pupil_amplitude || relax != KernelConfig::kRelaxOne ||
+                             config.escape_ratio != 0.0 || config.start != GsStart::flat;
   const int n = setup.grid.n;
   const KernelInstance* inst = find_instance(n, widths, variant_units);
   if (!inst && variant_units) {
     std::ostringstream s;
     s << "hls host: no fixed-point kernel with the GS variant units (pupil_amplitude, amplitude_relax, "
-         "escape_ratio) for n = "
+         "escape_ratio, start) for n = "
       << n
       << " with " << widths_text(widths) << "; built: the default widths at n =";
     for (const auto& i : all_instances())

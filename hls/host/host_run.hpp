@@ -82,7 +82,7 @@ KernelResult run_kernel(const KernelRun& in) {
     r.field_re[a] = v.re.to_double();
     r.field_im[a] = v.im.to_double();
   }
-  r.model = CycleModel::of<P>(tab->config.planes);
+  r.model = CycleModel::of<P>(tab->config.planes).with_tilt(tab->config.tilt_start);
   return r;
 }
 
@@ -113,6 +113,11 @@ double auto_gain(const SensorSetup& setup, const std::vector<Image>& intensities
 std::vector<std::uint16_t> to_detector_words(const SensorSetup& setup, const std::vector<Image>& intensities,
                                              double gain, long* clamped);
 TableSpec table_spec(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths);
+// The tilt start's weights, turns per pixel^2 per pixel of centroid, in the
+// setup's plane order: dx^2 (z_p - z_mean) / (lambda sum (z - z_mean)^2),
+// so that sum_p w_p centroid_p is the centroid line's slope as a phase
+// gradient (model/tilt_start.cpp). Throws for one distance.
+std::vector<double> tilt_weights(const SensorSetup& setup);
 // The generator's tables with the GS variant words of `config` in their
 // KernelConfig (pupil_amplitude, the Q1.16 relax word, the escape words;
 // an escape ratio other than 2^(-s/2) is refused by name): what a kernel runs
