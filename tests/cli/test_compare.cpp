@@ -109,9 +109,10 @@ TEST_F(Compare, BadWidthsAndEngineExit2) {
       {{"reconstruct", "--pupil-amplitude", "maybe"}, {"--pupil-amplitude = maybe", "allowed on, off"}},
       {{"reconstruct", "--relax", "2"}, {"--relax = 2", "(0, 2)"}},
       {{"reconstruct", "--relax", "0"}, {"--relax", "> 0"}},
-      // The tilt start and the escape relaxation are in the double engine only.
-      {{"reconstruct", "--engine", "fixed", "--start", "tilt"}, {"--start tilt", "double engine only", "--start flat"}},
-      {{"compare", "--start", "tilt"}, {"--start tilt", "double engine only"}},
+      // The GS variants, the tilt start among them, are built at the default widths only.
+      {{"reconstruct", "--engine", "fixed", "--n", "64", "--data-bits", "12", "--coef-bits", "12", "--start", "tilt",
+        "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0"},
+       {"GS variants", "--start tilt", "--start flat (the plain loop)"}},
       // The kernel's escape compares the metric with a shifted one: q = 2^(-s/2) only.
       {{"reconstruct", "--engine", "fixed", "--escape-ratio", "0.9"}, {"escape ratio = 0.9", "allowed q = 2^(-s/2)"}},
       {{"reconstruct", "--start", "tilted"}, {"--start = tilted", "allowed flat, tilt"}},

@@ -154,9 +154,10 @@ TEST(HlsConfig, HostRejectsGsVariants) {
   GsConfig step;
   step.change_of_gs_step = true;
   expect_error([&] { reconstruct_fixed(c.setup, step, c.truth.intensities); }, "variant 'change_of_gs_step'");
-  GsConfig tilt;
+  GsConfig tilt;  // the tilt start is in the kernel (test_hls_tilt.cpp); it does not hide another variant
   tilt.start = GsStart::centroid_tilt;
-  expect_error([&] { reconstruct_fixed(c.setup, tilt, c.truth.intensities); }, "variant 'start'");
+  tilt.heavy_ball = 0.3;
+  expect_error([&] { reconstruct_fixed(c.setup, tilt, c.truth.intensities); }, "variant 'heavy_ball'");
   GsConfig escape;  // in the kernel, but only at q = 2^(-s/2)
   escape.escape_ratio = 0.9;
   expect_error([&] { reconstruct_fixed(c.setup, escape, c.truth.intensities); }, "allowed q = 2^(-s/2)");

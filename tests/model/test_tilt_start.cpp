@@ -93,7 +93,7 @@ TEST(TiltStart, ReachesTheTruthAtKOne) {
   EXPECT_LT(r.history.back().residual_m, 2e-9);
 }
 
-TEST(TiltStart, IsAVariantTheKernelRefuses) {
+TEST(TiltStart, IsNamedAsAVariantOfTheLoop) {
   GsConfig g = GsConfig::plain_loop();
   EXPECT_EQ(g.variant_in_use(), "");
   g.start = GsStart::centroid_tilt;
