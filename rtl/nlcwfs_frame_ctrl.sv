@@ -5,13 +5,15 @@
 //   IDLE    waits for start_i. The configuration is checked (KernelConfig::
 //           check: planes 1..MaxPlanes, max_iter 1..255, 0 <= crop_lo <
 //           crop_hi <= N, n_pupil 1..N^2, inv_npupil > 0, relax 1..2^17-1,
-//           relax_escape 0..2^17-1, escape_shift 0..63, no variant without
-//           VariantUnits); a bad one ends the
+//           relax_escape 0..2^17-1, escape_shift 0..63, every tilt weight
+//           |w| < 2^38, no variant without VariantUnits); a bad one ends the
 //           frame with only the bad_config bit, reading no word. A good one
 //           is latched (the registers may change during the frame).
 //   LOAD    the load unit runs (rtl/nlcwfs_load.sv); in the cycle of the last
 //           amplitude write the start amplitude begins (a0_start_o).
-//   A0      until the start amplitude is done (rtl/nlcwfs_a0.sv, 59 cycles).
+//   A0      until the start amplitude is done (rtl/nlcwfs_a0.sv, 59 cycles),
+//           and with the tilt start the slopes after it (a0_done_i is then
+//           the slope unit's done: rtl/nlcwfs_top.sv).
 //   PASS    2 (P + 1) passes per loop, back to back (the next pass's first
 //           cycle follows the last write of the one before): pass j reads in
 //           column order when j is odd, uses transfer step j / 2, replaces the
@@ -52,6 +54,9 @@ module nlcwfs_frame_ctrl #(
   input  logic [31:0]                    relax_i,        // Q1.16
   input  logic [31:0]                    relax_escape_i, // Q1.16, 0: off
   input  logic [31:0]                    escape_shift_i,
+  input  logic [8*64-1:0]                tilt_w_i,       // TILT_W 0..7
+  output logic                           tilt_o,         // the tilt start (VARIANTS bit 1)
+  output logic [MaxPlanes*39-1:0]        tilt_w_o,       // the weights, 39-bit signed
   // the latched configuration, for the units
   output logic [$clog2(MaxPlanes+1)-1:0] planes_o,
   output logic [Log2N:0]                 crop_lo_o,
@@ -116,10 +121,18 @@ module nlcwfs_frame_ctrl #(
                      max_iter_i <= 32'd255 && crop_lo_i < crop_hi_i && crop_hi_i <= 32'(N) &&
                      n_pupil_i >= 32'd1 && n_pupil_i <= 32'(N * N) && inv_npupil_i != '0 &&
                      inv_npupil_i[63:41] == '0 && relax_i != '0 && relax_i <= 32'h1_ffff &&
-                     relax_escape_i <= 32'h1_ffff && escape_shift_i <= 32'd63 &&
-                     (VariantUnits || (!variants_i[0] && relax_i == 32'h1_0000 && relax_escape_i == '0));
+                     relax_escape_i <= 32'h1_ffff && escape_shift_i <= 32'd63 && weights_ok &&
+                     (VariantUnits || (variants_i[1:0] == '0 && relax_i == 32'h1_0000 && relax_escape_i == '0));
   logic unused_variant_bits;
-  assign unused_variant_bits = ^variants_i[31:1];
+  assign unused_variant_bits = ^variants_i[31:2];
+  // |w| < 2^38 for all eight weights: bits 63..38 a sign extension, and not -2^38.
+  logic weights_ok;
+  always_comb begin
+    weights_ok = 1'b1;
+    for (int unsigned p = 0; p < 8; p++)
+      if (!(tilt_w_i[64*p+38+:26] == '0 || (tilt_w_i[64*p+38+:26] == '1 && tilt_w_i[64*p+:38] != '0)))
+        weights_ok = 1'b0;
+  end
 
   // ---- latched configuration ----
   logic [7:0]  max_iter_q;
@@ -139,6 +152,8 @@ module nlcwfs_frame_ctrl #(
       tol_q        <= '0;
       inv_npupil_o <= '0;
       pupamp_o     <= 1'b0;
+      tilt_o       <= 1'b0;
+      tilt_w_o     <= '0;
       relax_o      <= 17'h1_0000;
       relax_q      <= 17'h1_0000;
       relax_escape_q <= '0;
@@ -152,6 +167,8 @@ module nlcwfs_frame_ctrl #(
       tol_q        <= tol_sq_n_i;
       inv_npupil_o <= inv_npupil_i[40:0];
       pupamp_o     <= variants_i[0];
+      tilt_o       <= variants_i[1];
+      for (int unsigned p = 0; p < MaxPlanes; p++) tilt_w_o[39*p+:39] <= tilt_w_i[64*p+:39];
       relax_o      <= relax_i[16:0];
       relax_q      <= relax_i[16:0];
       relax_escape_q <= relax_escape_i[16:0];

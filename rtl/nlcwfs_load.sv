@@ -7,7 +7,11 @@
 // into the amplitude memory at (plane, row, column): Lanes consecutive
 // columns, Lanes distinct banks (rtl/nlcwfs_banked_ram.sv). While plane 1
 // streams in, the words inside the detector window are summed (the start
-// amplitude's numerator) and the previous-phase memory is cleared.
+// amplitude's numerator) and the previous-phase memory is cleared. With
+// Tilt (the GS variant units), every plane's window words also give its
+// moment sums S_p = sum w, X_p = sum w (c - N/2), Y_p = sum w (r - N/2)
+// (hls/tilt.hpp TiltSums), for the tilt start's slopes
+// (rtl/nlcwfs_tilt_slope.sv); they hold after the load, cleared by clear_i.
 //
 // Framing (docs/architecture.md, "Status and errors"): a TLAST before a
 // plane's last beat is a short plane, the plane's last beat without TLAST a
@@ -22,7 +26,10 @@ module nlcwfs_load #(
   parameter int unsigned SqrtGuard  = 2,
   parameter int unsigned GainW      = 18,
   parameter int unsigned MulLatency = 3,
-  parameter int unsigned Lanes      = 1
+  parameter int unsigned Lanes      = 1,
+  parameter bit          Tilt       = 1'b0,
+  parameter int unsigned SumW       = 2 * Log2N + 16,  // S_p < N^2 2^16
+  parameter int unsigned MomW       = 3 * Log2N + 16   // |X_p|, |Y_p| <= (N/2) S_p, signed
 ) (
   input  logic                                clk_i,
   input  logic                                rst_ni,
@@ -49,6 +56,9 @@ module nlcwfs_load #(
   output logic [Lanes*Log2N-1:0]              phase_wcol_o,
   // plane-1 window sum, amplitude saturation events, end and errors
   output logic [35:0]                         sum_o,
+  output logic [MaxPlanes*SumW-1:0]           tilt_s_o,
+  output logic [MaxPlanes*MomW-1:0]           tilt_x_o,
+  output logic [MaxPlanes*MomW-1:0]           tilt_y_o,
   output logic [$clog2(Lanes+1)-1:0]          sat_o,
   output logic                                done_o,
   output logic                                short_o,
@@ -56,6 +66,7 @@ module nlcwfs_load #(
 );
   localparam int unsigned PW = $clog2(MaxPlanes);
   localparam int unsigned Log2L = $clog2(Lanes);
+  localparam int unsigned Half = 1 << (Log2N - 1);  // N / 2, the moment's origin
   localparam int unsigned GW = 2 * Log2N - Log2L;  // beat index within a plane
   localparam int unsigned AW = PW + GW;
   localparam int unsigned SatW = $clog2(Lanes + 1);
@@ -134,6 +145,54 @@ module nlcwfs_load #(
   end
 
   assign phase_we_o = accept && plane_q == '0;
+
+  // The moment sums of every plane: the beat's window words, each times its
+  // column offset, and their sum times the row offset (one row per beat).
+  if (Tilt) begin : g_tilt
+    logic [35:0]            win_sum;
+    logic signed [MomW-1:0] win_x, win_y;
+    logic signed [MomW-1:0] wk, dk;  // word k and its column offset, sign-extended
+    always_comb begin
+      win_sum = '0;
+      win_x   = '0;
+      wk      = '0;
+      dk      = '0;
+      for (int unsigned k = 0; k < Lanes; k++) begin
+        wk = MomW'(s_tdata_i[16*k+:16]);
+        dk = MomW'(cols[k*Log2N+:Log2N]) - MomW'(Half);
+        if ({1'b0, y} >= crop_lo_i && {1'b0, y} < crop_hi_i && {1'b0, cols[k*Log2N+:Log2N]} >= crop_lo_i &&
+            {1'b0, cols[k*Log2N+:Log2N]} < crop_hi_i) begin
+          win_sum = win_sum + 36'(s_tdata_i[16*k+:16]);
+          win_x   = win_x + wk * dk;
+        end
+      end
+    end
+    logic signed [MomW-1:0] sk, drk;
+    assign sk    = MomW'(win_sum);
+    assign drk   = MomW'(y) - MomW'(Half);
+    assign win_y = sk * drk;
+    for (genvar p = 0; p < MaxPlanes; p++) begin : g_plane
+      always_ff @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          tilt_s_o[p*SumW+:SumW] <= '0;
+          tilt_x_o[p*MomW+:MomW] <= '0;
+          tilt_y_o[p*MomW+:MomW] <= '0;
+        end else if (clear_i) begin
+          tilt_s_o[p*SumW+:SumW] <= '0;
+          tilt_x_o[p*MomW+:MomW] <= '0;
+          tilt_y_o[p*MomW+:MomW] <= '0;
+        end else if (accept && !short_o && !long_o && plane_q == (PW + 1)'(p)) begin
+          tilt_s_o[p*SumW+:SumW] <= tilt_s_o[p*SumW+:SumW] + SumW'(win_sum);
+          tilt_x_o[p*MomW+:MomW] <= tilt_x_o[p*MomW+:MomW] + win_x;
+          tilt_y_o[p*MomW+:MomW] <= tilt_y_o[p*MomW+:MomW] + win_y;
+        end
+      end
+    end
+  end else begin : g_no_tilt
+    assign tilt_s_o = '0;
+    assign tilt_x_o = '0;
+    assign tilt_y_o = '0;
+  end
 
   // The square roots, one per word, and the beat's address alongside them.
   logic [Lanes-1:0] root_valid, root_sat;

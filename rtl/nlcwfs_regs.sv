@@ -11,7 +11,7 @@
 //   0x08/09 RW INV_NPUPIL (low, high; 41 bits, 40 fraction bits)
 //   0x0A/0B R  STATUS (low, high) of the last frame (hls/params.hpp Status)
 //   0x0C/0D R  METRIC of the last loop (low, high)
-//   0x0E RW VARIANTS   bit 0: pupil-amplitude reset (GS variant units only)
+//   0x0E RW VARIANTS   bit 0: pupil-amplitude reset, bit 1: tilt start (GS variant units only)
 //   0x0F RW RELAX      the relaxation r, Q1.16 (reset 0x10000: r = 1)
 //   0x10 R  CYC_LOAD   0x11 R CYC_PASS_LAST   0x12 R CYC_PASS_MIN
 //   0x13 R  CYC_PASS_MAX   0x14 R CYC_ITER_LAST   0x15 R CYC_UNLOAD
@@ -25,6 +25,9 @@
 //   0x28 RW PUPIL_ROW   0x29 W PUPIL_COMMIT: stores the staged row at
 //                        PUPIL_ROW and increments PUPIL_ROW
 //   0x30 + k W PUPIL_WORD k: bits 32k .. 32k + 31 of the staged row
+//   0x40 + 2p / 0x41 + 2p RW TILT_W p (low, high), p = 0..7: the tilt
+//                        start's weight of plane p, signed 64-bit, 40 fraction
+//                        bits, |w| < 2^38 (hls/params.hpp KernelConfig)
 module nlcwfs_regs #(
   parameter int unsigned Log2N    = 7,
   parameter int unsigned CoefW    = 18,
@@ -49,6 +52,7 @@ module nlcwfs_regs #(
   output logic [31:0]                       relax_o,
   output logic [31:0]                       relax_escape_o,
   output logic [31:0]                       escape_shift_o,
+  output logic [8*64-1:0]                   tilt_w_o,
   // from the frame control
   input  logic                              busy_i,
   input  logic                              done_i,
@@ -99,6 +103,7 @@ module nlcwfs_regs #(
       relax_o      <= 32'h0001_0000;
       relax_escape_o <= '0;
       escape_shift_o <= 32'd2;
+      tilt_w_o     <= '0;
       tbl_addr_o   <= '0;
       tbl_re_q     <= '0;
       pupil_row_o  <= '0;
@@ -130,6 +135,8 @@ module nlcwfs_regs #(
           default: begin
             for (int unsigned k = 0; k < Words; k++)
               if (32'(addr_i) == 32'h30 + k) stage_q[32*k+:32] <= wdata_i;
+            for (int unsigned k = 0; k < 16; k++)
+              if (32'(addr_i) == 32'h40 + k) tilt_w_o[32*k+:32] <= wdata_i;
           end
         endcase
       end
@@ -173,7 +180,11 @@ module nlcwfs_regs #(
       8'h1F: rdata_o = {8'h4E, 8'h4C, 8'h43, 8'(Log2N)};
       8'h20: rdata_o = 32'(tbl_addr_o);
       8'h28: rdata_o = 32'(pupil_row_o);
-      default: rdata_o = '0;
+      default: begin
+        rdata_o = '0;
+        for (int unsigned k = 0; k < 16; k++)
+          if (32'(addr_i) == 32'h40 + k) rdata_o = tilt_w_o[32*k+:32];
+      end
     endcase
   end
 endmodule

@@ -35,9 +35,13 @@
 // VariantUnits: the GS variant units of issue 9 (hls::Params::kVariantUnits):
 // the relaxed replacement and the pupil-amplitude reset in the tail
 // (rtl/nlcwfs_tail.sv, registers RELAX and VARIANTS), a0 / K_n after the
-// start amplitude (rtl/nlcwfs_a0_gain.sv). They add 8 cycles to every pass
-// and 19 to the load whether a frame uses them or not; without them a frame
-// that asks for a variant is a bad configuration. On by default: the default
+// start amplitude (rtl/nlcwfs_a0_gain.sv), and the tilt start: the load's
+// moment sums, the slope unit (rtl/nlcwfs_tilt_slope.sv) and a rotator per
+// lane in the frame's first pass (rtl/nlcwfs_tilt_rotator.sv; VARIANTS bit 1,
+// TILT_W). They add 8 cycles to every pass and 19 to the load whether a
+// frame uses them or not (the tilt start, when on, 2 P (Log2N + 18) to the
+// load and CordicIters + 4 to the first pass); without them a frame that
+// asks for a variant is a bad configuration. On by default: the default
 // method uses them (docs/results.md, "What became default, and what did not").
 module nlcwfs_top #(
   parameter int unsigned Log2N        = 7,
@@ -113,6 +117,7 @@ module nlcwfs_top #(
   logic [31:0] r_planes, r_max_iter, r_crop_lo, r_crop_hi, r_n_pupil;
   logic [63:0] r_tol, r_inv;
   logic [31:0] r_variants, r_relax, r_relax_escape, r_escape_shift;
+  logic [8*64-1:0] r_tilt_w;
   logic        tbl_we, pupil_we;
   logic [SW+Log2N-1:0] tbl_addr;
   logic [2*CoefW-1:0]  tbl_wdata;
@@ -126,6 +131,9 @@ module nlcwfs_top #(
   logic [40:0]     inv_npupil;
   logic            pupamp;
   logic [16:0]     relax;
+  logic            tilt_on;
+  logic [MaxPlanes*39-1:0] tilt_w;
+  logic            start_ready;  // the passes may start: a0 (and a0 / K_n, and the tilt's slopes) done
   logic            frame_start, load_active, load_done, load_short, load_long, drain_active, drain_last;
   logic            a0_start, a0_done, pass_start, pass_columns, pass_from_init, pass_last, unload_active;
   logic            unload_done;
@@ -158,6 +166,7 @@ module nlcwfs_top #(
     .relax_o        (r_relax),
     .relax_escape_o (r_relax_escape),
     .escape_shift_o (r_escape_shift),
+    .tilt_w_o       (r_tilt_w),
     .busy_i         (busy_o),
     .done_i         (done_o),
     .status_i       (status_o),
@@ -198,6 +207,9 @@ module nlcwfs_top #(
     .relax_i         (r_relax),
     .relax_escape_i  (r_relax_escape),
     .escape_shift_i  (r_escape_shift),
+    .tilt_w_i        (r_tilt_w),
+    .tilt_o          (tilt_on),
+    .tilt_w_o        (tilt_w),
     .planes_o        (planes),
     .crop_lo_o       (crop_lo),
     .crop_hi_o       (crop_hi),
@@ -212,7 +224,7 @@ module nlcwfs_top #(
     .drain_active_o  (drain_active),
     .drain_last_i    (drain_last),
     .a0_start_o      (a0_start),
-    .a0_done_i       (a0_ready),
+    .a0_done_i       (start_ready),
     .pass_start_o    (pass_start),
     .pass_columns_o  (pass_columns),
     .pass_step_o     (pass_step),
@@ -246,6 +258,10 @@ module nlcwfs_top #(
   logic [Lanes*Log2N-1:0] amp_wrow, amp_wcol, load_phase_wrow, load_phase_wcol;
   logic [Lanes*AmpW-1:0]  amp_wdata;
   logic [35:0]          sum;
+  localparam int unsigned TiltSumW = 2 * Log2N + 16;
+  localparam int unsigned TiltMomW = 3 * Log2N + 16;
+  logic [MaxPlanes*TiltSumW-1:0] tilt_s;
+  logic [MaxPlanes*TiltMomW-1:0] tilt_x, tilt_y;
   logic [AmpW-1:0]      a0;
   logic [1:0]           a0_sat;
 
@@ -256,7 +272,10 @@ module nlcwfs_top #(
     .SqrtGuard (SqrtGuard),
     .GainW     (GainW),
     .MulLatency(MulLatency),
-    .Lanes     (Lanes)
+    .Lanes     (Lanes),
+    .Tilt      (VariantUnits),
+    .SumW      (TiltSumW),
+    .MomW      (TiltMomW)
   ) u_load (
     .clk_i        (clk_i),
     .rst_ni       (rst_ni),
@@ -279,6 +298,9 @@ module nlcwfs_top #(
     .phase_wrow_o (load_phase_wrow),
     .phase_wcol_o (load_phase_wcol),
     .sum_o        (sum),
+    .tilt_s_o     (tilt_s),
+    .tilt_x_o     (tilt_x),
+    .tilt_y_o     (tilt_y),
     .sat_o        (load_sat),
     .done_o       (load_done),
     .short_o      (load_short),
@@ -325,6 +347,38 @@ module nlcwfs_top #(
     assign a0g_sat  = 1'b0;
     assign a0g_done = 1'b0;
     assign a0_ready = a0_done;
+  end
+
+  // The tilt start's slopes after a0 / K_n; the passes wait for them.
+  logic [31:0] tilt_gx, tilt_gy;
+  if (VariantUnits) begin : g_tilt_slope
+    logic tilt_done;
+    nlcwfs_tilt_slope #(
+      .Log2N    (Log2N),
+      .MaxPlanes(MaxPlanes),
+      .SumW     (TiltSumW),
+      .MomW     (TiltMomW),
+      .WeightW  (39)
+    ) u_tilt_slope (
+      .clk_i   (clk_i),
+      .rst_ni  (rst_ni),
+      .start_i (a0_ready && tilt_on),
+      .planes_i(planes),
+      .s_i     (tilt_s),
+      .x_i     (tilt_x),
+      .y_i     (tilt_y),
+      .w_i     (tilt_w),
+      .done_o  (tilt_done),
+      .gx_o    (tilt_gx),
+      .gy_o    (tilt_gy)
+    );
+    assign start_ready = tilt_on ? tilt_done : a0_ready;
+  end else begin : g_no_tilt_slope
+    assign tilt_gx     = '0;
+    assign tilt_gy     = '0;
+    assign start_ready = a0_ready;
+    logic unused_tilt;
+    assign unused_tilt = ^{tilt_on, tilt_w, tilt_s, tilt_x, tilt_y};
   end
 
   // ---- pass sequencer ----
@@ -384,6 +438,28 @@ module nlcwfs_top #(
     end
   end
 
+  // The first pass with the tilt start reads through the rotators: every
+  // token (flush ones too) reaches the lanes CordicIters + 4 cycles later
+  // (hls::Params::kTiltLatency).
+  logic                   rotating;
+  logic                   lane_valid;
+  logic [Lanes-1:0]       rot_valid;
+  logic [Lanes*DataW-1:0] rot_re, rot_im;
+  logic [Lanes*2-1:0]     rot_sat;
+  logic [Lanes*Log2N-1:0] rd_row_q, rd_col_q;
+  always_ff @(posedge clk_i) begin
+    rd_row_q <= rd_row;
+    rd_col_q <= rd_col;
+  end
+  assign rotating   = VariantUnits && tilt_on && pass_from_init;
+  assign lane_valid = rotating ? rot_valid[0] : tok_q;  // lock step: lane 0's stands for all
+  logic unused_rot_valid;
+  assign unused_rot_valid = ^rot_valid;
+  if (!VariantUnits) begin : g_no_rotators
+    logic unused_tilt_path;
+    assign unused_tilt_path = ^{tilt_gx, tilt_gy, rd_row_q, rd_col_q};
+  end
+
   // ---- the engines, one per lane, in lock step ----
   logic [Lanes-1:0]          amp_re_l, pupil_re_l, phase_re_l, phase_we_l, tail_step_l, y_valid_l;
   logic [Lanes*2*Log2N-1:0]  amp_raddr_l, pupil_addr_l, phase_raddr_l, phase_waddr_l;
@@ -397,9 +473,42 @@ module nlcwfs_top #(
   for (genvar i = 0; i < Lanes; i++) begin : g_lane
     localparam int unsigned D = i * DataW;
     // a0 (ufixed<AmpW, 0>) as Data (fixed<DataW, 1>): the same LSB, one more bit.
-    assign x_re[D+:DataW] = !pix_q ? '0 : pass_from_init ? (pupil_bit[i] ? {1'b0, a0} : '0) :
-                            fb_rdata[2*D+:DataW];
-    assign x_im[D+:DataW] = !pix_q || pass_from_init ? '0 : fb_rdata[2*D+DataW+:DataW];
+    assign x_re[D+:DataW] = rotating ? rot_re[D+:DataW] : !pix_q ? '0 :
+                            pass_from_init ? (pupil_bit[i] ? {1'b0, a0} : '0) : fb_rdata[2*D+:DataW];
+    assign x_im[D+:DataW] = rotating ? rot_im[D+:DataW] : !pix_q || pass_from_init ? '0 :
+                            fb_rdata[2*D+DataW+:DataW];
+    if (VariantUnits) begin : g_rotator
+      nlcwfs_tilt_rotator #(
+        .Log2N      (Log2N),
+        .DataW      (DataW),
+        .AmpW       (AmpW),
+        .CordicIters(CordicIters),
+        .CordicGuard(CordicGuard),
+        .AngleW     (AngleW),
+        .AngleGuard (AngleGuard),
+        .CordicFile (CordicFile)
+      ) u_rotator (
+        .clk_i  (clk_i),
+        .rst_ni (rst_ni),
+        .valid_i(rotating && tok_q),
+        .pixel_i(pix_q),
+        .pupil_i(pupil_bit[i]),
+        .row_i  (rd_row_q[i*Log2N+:Log2N]),
+        .col_i  (rd_col_q[i*Log2N+:Log2N]),
+        .gx_i   (tilt_gx),
+        .gy_i   (tilt_gy),
+        .a0g_i  (a0g),
+        .valid_o(rot_valid[i]),
+        .re_o   (rot_re[D+:DataW]),
+        .im_o   (rot_im[D+:DataW]),
+        .sat_o  (rot_sat[2*i+:2])
+      );
+    end else begin : g_no_rotator
+      assign rot_valid[i]        = 1'b0;
+      assign rot_re[D+:DataW]    = '0;
+      assign rot_im[D+:DataW]    = '0;
+      assign rot_sat[2*i+:2]     = '0;
+    end
     assign fb_wdata[2*D+:2*DataW] = {y_im[D+:DataW], y_re[D+:DataW]};
 
     nlcwfs_lane #(
@@ -431,7 +540,7 @@ module nlcwfs_top #(
       .relax_i      (relax),
       .a0g_i        (a0g),
       .inv_gain2_i  (inv_gain2),
-      .x_valid_i    (tok_q),
+      .x_valid_i    (lane_valid),
       .x_re_i       (x_re[D+:DataW]),
       .x_im_i       (x_im[D+:DataW]),
       .tail_step_o  (tail_step_l[i]),
@@ -569,7 +678,7 @@ module nlcwfs_top #(
     lanes_sat = '0;
     for (int unsigned i = 0; i < Lanes; i++) begin
       metric    = metric + metric_l[i*64+:64];
-      lanes_sat = lanes_sat + IncW'(lane_sat_l[i*LaneSatW+:LaneSatW]);
+      lanes_sat = lanes_sat + IncW'(lane_sat_l[i*LaneSatW+:LaneSatW]) + IncW'(rot_sat[2*i+:2]);
     end
   end
 

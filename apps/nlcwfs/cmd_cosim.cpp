@@ -84,7 +84,7 @@ void run_cosim(const CosimOptions& o) {
   check_probability("--stall-out", o.stall_out);
   const SensorSetup setup = o.sensor.setup();
   const GsConfig gs = o.sensor.gs();
-  check_kernel_method(gs, "cosim", true);
+  check_kernel_method(gs, "cosim");
   const int n = setup.grid.n;
   if (!cosim::rtl_built_for(n)) {
     std::string sizes;

@@ -75,15 +75,16 @@ void check_plain_supported(int n, const hls::FixedWidths& w) {
 
 }  // namespace
 
-void check_kernel_method(const GsConfig& gs, const std::string& who, bool rtl) {
-  if (rtl && gs.start != GsStart::flat)
-    throw std::invalid_argument(who + ": --start tilt is in the double engine and the C model (--engine fixed), "
-                                "not yet in the RTL (docs/architecture.md, section 8); allowed: --start flat");
-  if (gs.escape_ratio != 0.0) hls::KernelConfig::escape_shift_of(gs.escape_ratio);  // throws for another q
+void check_kernel_method(const GsConfig& gs, const std::string& who) {
+  try {
+    if (gs.escape_ratio != 0.0) hls::KernelConfig::escape_shift_of(gs.escape_ratio);  // throws for another q
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(who + ": " + e.what());
+  }
 }
 
 void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs) {
-  check_kernel_method(gs, "fixed engine", false);
+  check_kernel_method(gs, "fixed engine");
   check_plain_supported(n, w);
   const bool variants = gs.pupil_amplitude ||
                         hls::KernelConfig::relax_word(gs.amplitude_relax) != hls::KernelConfig::kRelaxOne ||

@@ -36,11 +36,10 @@ void check_engine(const std::string& engine);
 // 'p.fits'"); empty: none.
 void check_engine_options(const std::string& engine, const WidthFlags& w, const std::string& initial_label);
 
-// What the kernel (and with `rtl`, the RTL) takes of the GS method: an
-// escape ratio of 2^(-s/2) (hls::KernelConfig::escape_shift_of throws for
-// another) and, in the RTL, a flat start (throws, naming `who`, for any
-// other GsConfig::start; the C model has the tilt start).
-void check_kernel_method(const GsConfig& gs, const std::string& who, bool rtl);
+// What the kernel and the RTL take of the GS method: an escape ratio of
+// 2^(-s/2) (hls::KernelConfig::escape_shift_of throws for another, naming
+// `who`'s value).
+void check_kernel_method(const GsConfig& gs, const std::string& who);
 
 // Throws std::invalid_argument when no fixed-point kernel is built for grid
 // size n and these widths, naming what is allowed (the sizes built for the

@@ -40,7 +40,8 @@ constexpr std::uint8_t kCtrl = 0x00, kPlanes = 0x01, kMaxIter = 0x02, kCropLo = 
                        kStatusLo = 0x0A, kStatusHi = 0x0B, kVariants = 0x0E, kRelax = 0x0F, kCycLoad = 0x10, kCycPassLast = 0x11,
                        kCycPassMin = 0x12, kCycPassMax = 0x13, kCycIterLast = 0x14, kCycUnload = 0x15,
                        kCycFrameLo = 0x16, kCycFrameHi = 0x17, kPasses = 0x18, kRelaxEscape = 0x19, kEscapeShift = 0x1A, kId = 0x1F, kTblAddr = 0x20,
-                       kTblRe = 0x21, kTblIm = 0x22, kPupilRow = 0x28, kPupilCommit = 0x29, kPupilWord = 0x30;
+                       kTblRe = 0x21, kTblIm = 0x22, kPupilRow = 0x28, kPupilCommit = 0x29, kPupilWord = 0x30,
+                       kTiltW = 0x40;  // TILT_W p at 0x40 + 2p (low), 0x41 + 2p (high)
 }  // namespace reg
 
 // Whether model V was Verilated with FST tracing (it then has trace()).
@@ -255,7 +256,12 @@ class RtlDriver {
     write_reg(reg::kTolHi, static_cast<std::uint32_t>(c.tol_sq_n >> 32));
     write_reg(reg::kInvLo, static_cast<std::uint32_t>(c.inv_npupil));
     write_reg(reg::kInvHi, static_cast<std::uint32_t>(c.inv_npupil >> 32));
-    write_reg(reg::kVariants, c.pupil_amplitude ? 1u : 0u);
+    write_reg(reg::kVariants, (c.pupil_amplitude ? 1u : 0u) | (c.tilt_start ? 2u : 0u));
+    for (int p = 0; p < hls::KernelConfig::kTiltWeights; ++p) {
+      const std::uint64_t w = static_cast<std::uint64_t>(c.tilt_weight[p]);
+      write_reg(static_cast<std::uint8_t>(reg::kTiltW + 2 * p), static_cast<std::uint32_t>(w));
+      write_reg(static_cast<std::uint8_t>(reg::kTiltW + 2 * p + 1), static_cast<std::uint32_t>(w >> 32));
+    }
     write_reg(reg::kRelax, c.relax);
     write_reg(reg::kRelaxEscape, c.relax_escape);
     write_reg(reg::kEscapeShift, std::uint32_t(c.escape_shift));

@@ -104,11 +104,9 @@ TEST_F(Cosim, RefusesAnNWithoutRtlAndBadStalls) {
 }
 
 TEST_F(Cosim, RefusesWhatTheRtlDoesNotHave) {
-  // The tilt start is in the double engine only (docs/architecture.md,
-  // section 8); the escape takes q = 2^(-s/2) only.
+  // The escape takes q = 2^(-s/2) only.
   const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases{
-      {{"cosim", "--escape-ratio", "0.9"}, {"escape ratio = 0.9", "allowed q = 2^(-s/2)"}},
-      {{"cosim", "--start", "tilt"}, {"--start tilt", "double engine only"}}};
+      {{"cosim", "--escape-ratio", "0.9"}, {"cosim: ", "escape ratio = 0.9", "allowed q = 2^(-s/2)"}}};
   for (const auto& [args, says] : cases) {
     const Result r = nlcwfs(args);
     EXPECT_EQ(r.rc, 2) << args[1];
