@@ -180,6 +180,8 @@ void run_cosim(const CosimOptions& o) {
                   {"planes", setup.planes.size()},
                   {"pupil_amplitude", gs.pupil_amplitude},
                   {"relax", gs.amplitude_relax},
+                  {"escape_ratio", gs.escape_ratio},
+                  {"start", gs.start == GsStart::flat ? "flat" : "tilt"},
                   {"variant_units", variant_units},
                   {"screens", sim.screens.size()},
                   {"bit_exact", all_exact},

@@ -130,6 +130,32 @@ TEST_F(Cosim, TheEscapeRelaxationIsBitExact) {
   EXPECT_NE(jb["rms_wfe_nm"], ja["rms_wfe_nm"]);              // the escape ran
 }
 
+// The tilt start in the RTL (rtl/nlcwfs_tilt_slope.sv,
+// rtl/nlcwfs_tilt_rotator.sv): bit-exact against the C model, the load
+// 2 P (log2 N + 18) = 184 cycles longer and the first pass CordicIters + 4
+// = 20 (hls/cycles.hpp), as the cycle model says, and a start that changes
+// the frame.
+TEST_F(Cosim, TheTiltStartIsBitExactWithItsCycles) {
+  const std::vector<std::string> tilt{"cosim", "--json", "--screens", "2", "--start", "tilt"};
+  const Result a = nlcwfs(tilt), b = nlcwfs({"cosim", "--json", "--screens", "2"});
+  ASSERT_EQ(a.rc, 0) << a.err;
+  ASSERT_EQ(b.rc, 0) << b.err;
+  const json ja = json::parse(a.out), jb = json::parse(b.out);
+  EXPECT_EQ(ja["bit_exact"], true) << ja["first_difference"];
+  EXPECT_EQ(ja["start"], "tilt");
+  EXPECT_EQ(jb["start"], "flat");
+  ASSERT_EQ(ja["per_screen"].size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const json& s = ja["per_screen"][k];
+    EXPECT_EQ(s["cycles_load"], jb["per_screen"][k]["cycles_load"].get<int>() + 184);
+    EXPECT_EQ(s["cycles_per_frame"], s["cycles_model_frame"]);
+    EXPECT_EQ(s["cycles_latency"], s["cycles_model_latency"]);
+    EXPECT_EQ(s["cycles_per_frame"].get<long>(),
+              s["cycles_load"].get<long>() + s["iterations"].get<long>() * 11630 + 20 + 1025);
+  }
+  EXPECT_NE(ja["rms_wfe_nm"], jb["rms_wfe_nm"]);
+}
+
 #else
 
 TEST_F(Cosim, SaysItWasBuiltWithoutVerilator) {

@@ -77,6 +77,20 @@ TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
 // No build has a top with lanes at N = 128 (NLCWFS_RTL_ALL_LANES adds the
 // N = 32 ones), so the default configuration's --lanes 4 is refused in every
 // build.
+// The tilt start at 4 lanes: a rotator per lane, bit-exact, and its clocks
+// (2 P (log2 N + 18) = 184 at load, CordicIters + 4 = 20 in the first pass).
+TEST_F(CosimLanes, TheTiltStartIsBitExactAtFourLanes) {
+  const Result r = nlcwfs({"cosim", "--json", "--lanes", "4", "--start", "tilt"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
+  EXPECT_EQ(j["start"], "tilt");
+  const json& s = j["per_screen"][0];
+  EXPECT_EQ(s["cycles_load"], 1125 + 184);
+  EXPECT_EQ(s["cycles_per_frame"], s["cycles_model_frame"]);
+  EXPECT_EQ(s["cycles_per_frame"].get<long>(), 1125 + 184 + s["iterations"].get<long>() * 10 * (256 + 139) + 20 + 257);
+}
+
 TEST_F(CosimLanes, RefusesALaneCountWithoutATop) {
   const Result a = run_nlcwfs({"cosim", "--lanes", "4"}, dir_, dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_EQ(a.rc, 2);
