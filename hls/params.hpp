@@ -205,13 +205,17 @@ struct Params {
   // kLog2N + kTiltCentroidFrac quotient bits, one a clock), one clock to
   // take the operands and one to multiply by the plane's weight and add:
   // kTiltStepClocks each, 2 P of them. The first row pass of the frame then
-  // reads its samples through the rotator: the two angle products, the
-  // rounding and the half-turn choice, CordicIters rotation steps and the
-  // output conversion, kTiltLatency clocks that pass alone adds.
+  // reads its samples through the rotator: the angle, its rounding and the
+  // half-turn choice, kTiltIters rotation steps, the negation and the output
+  // conversion, kTiltLatency clocks that pass alone adds. A start needs no
+  // more than kTiltIters = CordicIters / 2 steps (an angle within
+  // atan(2^-7) = 0.0012 turn at 16, the length K_8 / K_16 = 1 - 1.1e-5 of
+  // a0): half the rotator's adders.
   static constexpr int kTiltCentroidFrac = 16;
   static constexpr int kTiltQuotientBits = kLog2N + kTiltCentroidFrac;
   static constexpr int kTiltStepClocks = kTiltQuotientBits + 2;
-  static constexpr int kTiltLatency = VariantUnits ? CordicIters + 4 : 0;
+  static constexpr int kTiltIters = CordicIters / 2 >= 1 ? CordicIters / 2 : 1;
+  static constexpr int kTiltLatency = VariantUnits ? kTiltIters + 4 : 0;
 };
 
 // Named instances: a positional list such as Params<64, 18, 18, 8> is easy to

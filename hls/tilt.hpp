@@ -14,7 +14,8 @@
 //   first pass: on the pupil the rotation of (a0 / K_n, 0) by the angle
 //           g_x (c - N/2) + g_y (r - N/2) (32 bits of a turn, rounded to the
 //           B = kAngleBits + kAngleGuard bits of the CORDIC angle table),
-//           fx::cordic_directions_of then fx::cordic_rotate: a0 e^{i angle}.
+//           fx::cordic_directions_of then fx::cordic_rotate, kTiltIters
+//           steps: a0 e^{i angle} (to 0.0012 turn and 1.1e-5 of a0 at 8).
 // Every step is integer arithmetic, so the RTL gives the same bits.
 #pragma once
 
@@ -118,8 +119,8 @@ fx::complex<typename P::Data> tilt_sample(const TiltSlope& g, int row, int col, 
   const std::uint32_t rounded = ((angle >> kDrop) + ((angle >> (kDrop - 1)) & 1u)) & ((std::uint32_t(1) << kB) - 1);
   const std::int64_t z = rounded >= (std::uint32_t(1) << (kB - 1)) ? std::int64_t(rounded) - (std::int64_t(1) << kB)
                                                                     : std::int64_t(rounded);
-  const auto dirs = fx::cordic_directions_of<P::kCordicIters, kB>(z);
-  return fx::cordic_rotate<P::kCordicIters, P::kCordicGuard, typename P::Data>(a0_gain, dirs, &sat);
+  const auto dirs = fx::cordic_directions_of<P::kTiltIters, kB>(z);
+  return fx::cordic_rotate<P::kTiltIters, P::kCordicGuard, typename P::Data>(a0_gain, dirs, &sat);
 }
 
 }  // namespace hls

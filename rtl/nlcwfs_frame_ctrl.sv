@@ -8,7 +8,9 @@
 //           relax_escape 0..2^17-1, escape_shift 0..63, every tilt weight
 //           |w| < 2^38, no variant without VariantUnits); a bad one ends the
 //           frame with only the bad_config bit, reading no word. A good one
-//           is latched (the registers may change during the frame).
+//           is latched (the registers may change during the frame), but
+//           for the tilt weights: like the tables, they are read where
+//           they are and must not change during a frame.
 //   LOAD    the load unit runs (rtl/nlcwfs_load.sv); in the cycle of the last
 //           amplitude write the start amplitude begins (a0_start_o).
 //   A0      until the start amplitude is done (rtl/nlcwfs_a0.sv, 59 cycles),
@@ -54,9 +56,8 @@ module nlcwfs_frame_ctrl #(
   input  logic [31:0]                    relax_i,        // Q1.16
   input  logic [31:0]                    relax_escape_i, // Q1.16, 0: off
   input  logic [31:0]                    escape_shift_i,
-  input  logic [8*64-1:0]                tilt_w_i,       // TILT_W 0..7
+  input  logic [8*64-1:0]                tilt_w_i,       // TILT_W 0..7, checked here (a table: not latched)
   output logic                           tilt_o,         // the tilt start (VARIANTS bit 1)
-  output logic [MaxPlanes*39-1:0]        tilt_w_o,       // the weights, 39-bit signed
   // the latched configuration, for the units
   output logic [$clog2(MaxPlanes+1)-1:0] planes_o,
   output logic [Log2N:0]                 crop_lo_o,
@@ -153,7 +154,6 @@ module nlcwfs_frame_ctrl #(
       inv_npupil_o <= '0;
       pupamp_o     <= 1'b0;
       tilt_o       <= 1'b0;
-      tilt_w_o     <= '0;
       relax_o      <= 17'h1_0000;
       relax_q      <= 17'h1_0000;
       relax_escape_q <= '0;
@@ -168,7 +168,6 @@ module nlcwfs_frame_ctrl #(
       inv_npupil_o <= inv_npupil_i[40:0];
       pupamp_o     <= variants_i[0];
       tilt_o       <= variants_i[1];
-      for (int unsigned p = 0; p < MaxPlanes; p++) tilt_w_o[39*p+:39] <= tilt_w_i[64*p+:39];
       relax_o      <= relax_i[16:0];
       relax_q      <= relax_i[16:0];
       relax_escape_q <= relax_escape_i[16:0];

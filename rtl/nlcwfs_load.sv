@@ -11,7 +11,8 @@
 // Tilt (the GS variant units), every plane's window words also give its
 // moment sums S_p = sum w, X_p = sum w (c - N/2), Y_p = sum w (r - N/2)
 // (hls/tilt.hpp TiltSums), for the tilt start's slopes
-// (rtl/nlcwfs_tilt_slope.sv); they hold after the load, cleared by clear_i.
+// (rtl/nlcwfs_tilt_slope.sv); they hold after the load, read a plane at a
+// time (tilt_plane_i, combinational).
 //
 // Framing (docs/architecture.md, "Status and errors"): a TLAST before a
 // plane's last beat is a short plane, the plane's last beat without TLAST a
@@ -56,9 +57,10 @@ module nlcwfs_load #(
   output logic [Lanes*Log2N-1:0]              phase_wcol_o,
   // plane-1 window sum, amplitude saturation events, end and errors
   output logic [35:0]                         sum_o,
-  output logic [MaxPlanes*SumW-1:0]           tilt_s_o,
-  output logic [MaxPlanes*MomW-1:0]           tilt_x_o,
-  output logic [MaxPlanes*MomW-1:0]           tilt_y_o,
+  input  logic [$clog2(MaxPlanes)-1:0]        tilt_plane_i,  // the plane whose moment sums are read
+  output logic [SumW-1:0]                     tilt_s_o,
+  output logic [MomW-1:0]                     tilt_x_o,
+  output logic [MomW-1:0]                     tilt_y_o,
   output logic [$clog2(Lanes+1)-1:0]          sat_o,
   output logic                                done_o,
   output logic                                short_o,
@@ -66,7 +68,6 @@ module nlcwfs_load #(
 );
   localparam int unsigned PW = $clog2(MaxPlanes);
   localparam int unsigned Log2L = $clog2(Lanes);
-  localparam int unsigned Half = 1 << (Log2N - 1);  // N / 2, the moment's origin
   localparam int unsigned GW = 2 * Log2N - Log2L;  // beat index within a plane
   localparam int unsigned AW = PW + GW;
   localparam int unsigned SatW = $clog2(Lanes + 1);
@@ -146,52 +147,79 @@ module nlcwfs_load #(
 
   assign phase_we_o = accept && plane_q == '0;
 
-  // The moment sums of every plane: the beat's window words, each times its
-  // column offset, and their sum times the row offset (one row per beat).
+  // The moment sums of every plane, without a multiplier. Per beat (one row,
+  // Lanes consecutive columns from c0 = b Lanes, b the beat of the row) its
+  // window sum B and K_b = sum_k k w_k (constant shifts); per row the running
+  // sum R; per plane S += B, V += R (after this beat), K += K_b and, at a
+  // row's last beat, U += S (after it). With M = N / Lanes beats a row,
+  //     sum_rows sum_b b B_b = M S - V,   sum_r r rowsum_r = N S - U,
+  // so X = (N/2) S - Lanes V + K and Y = (N/2) S - U, the sums of hls/tilt.hpp
+  // TiltSums exactly (integers; docs/architecture.md, "The tilt start").
+  // One set of adders runs the plane that streams in; at its last beat the
+  // four sums go into that plane's row of a small memory, which the slope
+  // unit reads (tilt_plane_i) after the load.
   if (Tilt) begin : g_tilt
-    logic [35:0]            win_sum;
-    logic signed [MomW-1:0] win_x, win_y;
-    logic signed [MomW-1:0] wk, dk;  // word k and its column offset, sign-extended
+    localparam int unsigned BW = Log2N - Log2L;  // beat within a row
+    logic [35:0]      win_sum;
+    logic [MomW-1:0]  win_k;
     always_comb begin
       win_sum = '0;
-      win_x   = '0;
-      wk      = '0;
-      dk      = '0;
+      win_k   = '0;
       for (int unsigned k = 0; k < Lanes; k++) begin
-        wk = MomW'(s_tdata_i[16*k+:16]);
-        dk = MomW'(cols[k*Log2N+:Log2N]) - MomW'(Half);
         if ({1'b0, y} >= crop_lo_i && {1'b0, y} < crop_hi_i && {1'b0, cols[k*Log2N+:Log2N]} >= crop_lo_i &&
             {1'b0, cols[k*Log2N+:Log2N]} < crop_hi_i) begin
           win_sum = win_sum + 36'(s_tdata_i[16*k+:16]);
-          win_x   = win_x + wk * dk;
+          for (int unsigned b = 0; b < 5; b++)
+            if (((k >> b) & 1) != 0) win_k = win_k + (MomW'(s_tdata_i[16*k+:16]) << b);
         end
       end
     end
-    logic signed [MomW-1:0] sk, drk;
-    assign sk    = MomW'(win_sum);
-    assign drk   = MomW'(y) - MomW'(Half);
-    assign win_y = sk * drk;
-    for (genvar p = 0; p < MaxPlanes; p++) begin : g_plane
-      always_ff @(posedge clk_i or negedge rst_ni) begin
-        if (!rst_ni) begin
-          tilt_s_o[p*SumW+:SumW] <= '0;
-          tilt_x_o[p*MomW+:MomW] <= '0;
-          tilt_y_o[p*MomW+:MomW] <= '0;
-        end else if (clear_i) begin
-          tilt_s_o[p*SumW+:SumW] <= '0;
-          tilt_x_o[p*MomW+:MomW] <= '0;
-          tilt_y_o[p*MomW+:MomW] <= '0;
-        end else if (accept && !short_o && !long_o && plane_q == (PW + 1)'(p)) begin
-          tilt_s_o[p*SumW+:SumW] <= tilt_s_o[p*SumW+:SumW] + SumW'(win_sum);
-          tilt_x_o[p*MomW+:MomW] <= tilt_x_o[p*MomW+:MomW] + win_x;
-          tilt_y_o[p*MomW+:MomW] <= tilt_y_o[p*MomW+:MomW] + win_y;
-        end
+    logic row_first, row_last, plane_first, take;
+    if (BW > 0) begin : g_beats
+      assign row_first = beat_q[BW-1:0] == '0;
+      assign row_last  = beat_q[BW-1:0] == '1;
+    end else begin : g_one_beat
+      assign row_first = 1'b1;
+      assign row_last  = 1'b1;
+    end
+    assign plane_first = beat_q == '0;
+    assign take        = accept && !short_o && !long_o;
+    // This plane's sums (R, S, U, V, K), the beat added.
+    logic [MomW-1:0] r_q, u_q, v_q, k_q, r_d, u_d, v_d, k_d;
+    logic [SumW-1:0] s_q, s_d;
+    assign r_d = (row_first ? '0 : r_q) + MomW'(win_sum);
+    assign s_d = (plane_first ? '0 : s_q) + SumW'(win_sum);
+    assign v_d = (plane_first ? '0 : v_q) + r_d;
+    assign k_d = (plane_first ? '0 : k_q) + win_k;
+    assign u_d = (plane_first ? '0 : u_q) + (row_last ? MomW'(s_d) : '0);
+    always_ff @(posedge clk_i) begin
+      if (take) begin
+        r_q <= r_d;
+        s_q <= s_d;
+        u_q <= u_d;
+        v_q <= v_d;
+        k_q <= k_d;
       end
     end
+    // The planes' sums; a plane never loaded reads as whatever it held,
+    // and the slope unit reads planes 0 .. P - 1 only.
+    logic [SumW+3*MomW-1:0] sums [MaxPlanes];
+    always_ff @(posedge clk_i) begin
+      if (take && last_of_plane) sums[plane_q[PW-1:0]] <= {k_d, v_d, u_d, s_d};
+    end
+    logic [SumW-1:0] rs;
+    logic [MomW-1:0] ru, rv, rk, s_half;
+    assign {rk, rv, ru, rs} = sums[tilt_plane_i];
+    assign s_half   = MomW'(rs) << (Log2N - 1);
+    assign tilt_s_o = rs;
+    assign tilt_x_o = s_half - (rv << Log2L) + rk;
+    assign tilt_y_o = s_half - ru;
   end else begin : g_no_tilt
     assign tilt_s_o = '0;
     assign tilt_x_o = '0;
     assign tilt_y_o = '0;
+    logic unused_tilt_plane;
+    assign unused_tilt_plane = ^tilt_plane_i;
   end
 
   // The square roots, one per word, and the beat's address alongside them.

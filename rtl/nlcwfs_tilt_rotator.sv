@@ -7,13 +7,20 @@
 // mode: the half-turn pre-rotation outside a quarter turn (the angle's top
 // bit inverted), then step i turns counter-clockwise while z >= 0 and takes
 // atan(2^-i) off z (fx::cordic_directions_of), replayed on (a0g << G, 0) as
-// in the tail (fx::cordic_rotate). Outside the pupil, and for the flush
-// tokens, 0.
+// in the tail (fx::cordic_rotate), for I = CordicIters / 2 steps
+// (hls::Params::kTiltIters: a start's angle to 0.0012 turn). Outside the
+// pupil, and for the flush tokens, 0.
+//
+// The angle without a multiplier: the first pass reads lane Lane's rows
+// Lane, Lane + Lanes, ... in order, columns 0 .. N - 1 each, so a row base
+// (the angle at column 0: -(g_x + g_y) N/2 + Lane g_y at clear_i, + Lanes g_y
+// a row) and a running angle (+ g_x a column) give every pixel's, modulo
+// 2^32 the same word as the C model's products.
 //
 // Pipeline, inputs visible in cycle t (the reader's data cycle):
-//   t + 1          the two angle products (low 32 bits)
+//   t + 1          the pixel's angle (32 bits)
 //   t + 2          their sum, rounded to B bits; the flip; z, x = a0g << G, y = 0
-//   t + 3 .. t + N + 2   rotation steps i = 0 .. N - 1 (N = CordicIters)
+//   t + 3 .. t + N + 2   rotation steps i = 0 .. N - 1 (N = I here)
 //   t + N + 3      negated back if flipped
 //   t + N + 4      AP_RND_CONV / AP_SAT into Data (nlcwfs_round_sat_c): the
 //                  outputs, Latency = N + 4 = hls::Params::kTiltLatency
@@ -21,6 +28,8 @@
 // with its output, as the C model counts them (never seen: |a0| < 1/2).
 module nlcwfs_tilt_rotator #(
   parameter int unsigned Log2N       = 7,
+  parameter int unsigned Lanes       = 1,
+  parameter int unsigned Lane        = 0,   // this rotator's lane
   parameter int unsigned DataW       = 18,
   parameter int unsigned AmpW        = 17,
   parameter int unsigned CordicIters = 16,
@@ -31,10 +40,10 @@ module nlcwfs_tilt_rotator #(
 ) (
   input  logic               clk_i,
   input  logic               rst_ni,
+  input  logic               clear_i,  // the pass's first cycle, before its first pixel
   input  logic               valid_i,  // a token
   input  logic               pixel_i,  // ... a pixel (not flush)
   input  logic               pupil_i,  // ... inside the pupil
-  input  logic [Log2N-1:0]   row_i,
   input  logic [Log2N-1:0]   col_i,
   input  logic [31:0]        gx_i,     // slopes, held for the pass (rtl/nlcwfs_tilt_slope.sv)
   input  logic [31:0]        gy_i,
@@ -44,7 +53,7 @@ module nlcwfs_tilt_rotator #(
   output logic [DataW-1:0]   im_o,
   output logic [1:0]         sat_o
 );
-  localparam int unsigned N       = CordicIters;
+  localparam int unsigned N       = CordicIters / 2 >= 1 ? CordicIters / 2 : 1;  // hls::Params::kTiltIters
   localparam int unsigned G       = CordicGuard;
   localparam int unsigned B       = AngleW + AngleGuard;
   localparam int unsigned Wr      = AmpW + 1 + G + 2;     // as the tail's rotation (fixedpoint/cordic.hpp)
@@ -52,9 +61,9 @@ module nlcwfs_tilt_rotator #(
   localparam int unsigned Latency = N + 4;
   localparam int unsigned Drop    = 32 - B;               // angle bits below the table's LSB
 
-  logic [N*B-1:0] angles;
+  logic [CordicIters*B-1:0] angles;  // the first N are used
   nlcwfs_cordic_rom #(
-    .Iters     (N),
+    .Iters     (CordicIters),
     .B         (B),
     .CordicFile(CordicFile)
   ) u_rom (
@@ -67,26 +76,33 @@ module nlcwfs_tilt_rotator #(
   nlcwfs_valid_pipe #(.Depth(Latency)) u_rot (.clk_i, .rst_ni, .valid_i(valid_i && pixel_i && pupil_i),
                                               .valid_o(rot_q));
 
-  // ---- t + 1: the products, modulo 2^32 ----
-  logic signed [Log2N:0] dc, dr;
-  assign dc = $signed({1'b0, col_i}) - $signed((Log2N + 1)'(1 << (Log2N - 1)));
-  assign dr = $signed({1'b0, row_i}) - $signed((Log2N + 1)'(1 << (Log2N - 1)));
-  logic signed [32+Log2N+1:0] px, py;
-  assign px = $signed({1'b0, gx_i}) * dc;
-  assign py = $signed({1'b0, gy_i}) * dr;
-  logic [31:0] px_q, py_q;
-  logic unused_high;  // only the angle modulo one turn is used
-  assign unused_high = ^{px[32+Log2N+1:32], py[32+Log2N+1:32]};
+  // ---- t + 1: the pixel's angle, modulo 2^32 ----
+  localparam int unsigned Log2L = $clog2(Lanes);
+  logic [31:0] lane_gy;  // Lane g_y, by its set bits
+  always_comb begin
+    lane_gy = '0;
+    for (int unsigned b = 0; b < 5; b++)
+      if (((Lane >> b) & 1) != 0) lane_gy = lane_gy + (gy_i << b);
+  end
+  logic [31:0] row_base_q, run_q, angle_now, angle_q;
+  logic        row_start;
+  assign row_start = col_i == '0;
+  assign angle_now = row_start ? row_base_q : run_q;
   always_ff @(posedge clk_i) begin
-    px_q <= px[31:0];
-    py_q <= py[31:0];
+    if (clear_i) begin
+      row_base_q <= lane_gy - (gx_i << (Log2N - 1)) - (gy_i << (Log2N - 1));
+    end else if (valid_i && pixel_i) begin
+      run_q <= angle_now + gx_i;
+      if (row_start) row_base_q <= row_base_q + (gy_i << Log2L);
+    end
+    angle_q <= angle_now;
   end
 
   // ---- t + 2: the angle rounded to B bits, the half turn, the start ----
   logic [31:0]  angle;
   logic [B-1:0] rounded;
   logic         flip;
-  assign angle   = px_q + py_q;
+  assign angle   = angle_q;
   assign rounded = angle[31-:B] + B'(angle[Drop-1]);  // wraps mod one turn, as the model's mask
   assign flip    = rounded[B-1] != rounded[B-2];      // outside [-1/4, 1/4): z -= half a turn
   logic [B-1:0]  z_q  [0:N];
@@ -118,7 +134,7 @@ module nlcwfs_tilt_rotator #(
     always_ff @(posedge clk_i) z_q[i+1] <= d ? z_q[i] - angles[i*B+:B] : z_q[i] + angles[i*B+:B];
   end
   logic unused_z;
-  assign unused_z = ^z_q[N];
+  assign unused_z = ^{z_q[N], angles[CordicIters*B-1:N*B]};
 
   // ---- t + N + 3: undo the half turn ----
   logic [Wr-1:0] xs_q, ys_q;

@@ -23,9 +23,11 @@ module nlcwfs_tilt_slope #(
   input  logic                              rst_ni,
   input  logic                              start_i,
   input  logic [$clog2(MaxPlanes+1)-1:0]    planes_i,
-  input  logic [MaxPlanes*SumW-1:0]         s_i,
-  input  logic [MaxPlanes*MomW-1:0]         x_i,
-  input  logic [MaxPlanes*MomW-1:0]         y_i,
+  // the load's moment sums of plane plane_o (rtl/nlcwfs_load.sv), combinational
+  output logic [$clog2(MaxPlanes)-1:0]      plane_o,
+  input  logic [SumW-1:0]                   s_i,
+  input  logic [MomW-1:0]                   x_i,
+  input  logic [MomW-1:0]                   y_i,
   input  logic [MaxPlanes*WeightW-1:0]      w_i,
   output logic                              done_o,
   output logic [31:0]                       gx_o,
@@ -49,33 +51,26 @@ module nlcwfs_tilt_slope #(
   logic signed [AccW:0] acc_q;  // the quotient so far times w, signed with w
   logic [31:0]     gx_q, gy_q;
 
-  // The operands of step j: plane p = j / 2, axis j % 2.
-  function automatic logic [SumW-1:0] s_of(input logic [JW-2:0] p);
-    return s_i[32'(p)*SumW+:SumW];
-  endfunction
-  function automatic logic signed [MomW-1:0] m_of(input logic [JW-2:0] p, input logic y_axis);
-    return y_axis ? y_i[32'(p)*MomW+:MomW] : x_i[32'(p)*MomW+:MomW];
-  endfunction
-  function automatic logic signed [WeightW-1:0] w_of(input logic [JW-2:0] p);
-    return w_i[32'(p)*WeightW+:WeightW];
-  endfunction
-
-  // Take: the next step's operands (step 0 in the cycle of start_i).
+  // Take: the next step's operands, plane j / 2 and axis j % 2 (step 0 in
+  // the cycle of start_i), read from the load and latched.
   logic [JW-1:0]          j_take;
   logic signed [MomW-1:0] m_take;
   logic [MomW-1:0]        mag_take;
   logic [DivW-1:0]        div_take;
   assign j_take   = start_i ? '0 : j_q + 1'b1;
-  assign m_take   = m_of(j_take[JW-1:1], j_take[0]);
+  assign plane_o  = j_take[JW-1:1];
+  assign m_take   = j_take[0] ? y_i : x_i;
   assign mag_take = m_take[MomW-1] ? MomW'(-m_take) : MomW'(m_take);
   assign div_take = {mag_take, {F{1'b0}}};
+  logic [SumW-1:0]           s_q;
+  logic signed [WeightW-1:0] w_q;
 
   // One restoring step: bring down dividend bit Q - k.
   logic [SumW-1:0]  s_cur;
   logic [SumW+1:0]  trial;
   logic             bit_take;
   logic [IW-1:0]    b_idx;
-  assign s_cur    = s_of(j_q[JW-1:1]);
+  assign s_cur    = s_q;
   assign b_idx    = IW'(Q) - IW'(k_q);
   assign trial    = {rem_q, div_q[b_idx]};
   assign bit_take = trial >= {2'b0, s_cur};
@@ -98,6 +93,8 @@ module nlcwfs_tilt_slope #(
       div_q  <= '0;
       rem_q  <= '0;
       neg_q  <= 1'b0;
+      s_q    <= '0;
+      w_q    <= '0;
       acc_q  <= '0;
       gx_q   <= '0;
       gy_q   <= '0;
@@ -111,6 +108,8 @@ module nlcwfs_tilt_slope #(
         div_q  <= div_take;
         rem_q  <= (SumW + 1)'(div_take >> Q);
         neg_q  <= m_take[MomW-1];
+        s_q    <= s_i;
+        w_q    <= w_i[32'(plane_o)*WeightW+:WeightW];
         acc_q  <= '0;
         if (start_i) begin
           gx_q <= '0;
@@ -118,7 +117,7 @@ module nlcwfs_tilt_slope #(
         end
       end else if (busy_q && k_q <= KW'(Q)) begin
         rem_q <= bit_take ? (SumW + 1)'(trial - {2'b0, s_cur}) : trial[SumW:0];
-        acc_q <= (acc_q <<< 1) + (bit_take ? (AccW + 1)'(w_of(j_q[JW-1:1])) : '0);
+        acc_q <= (acc_q <<< 1) + (bit_take ? (AccW + 1)'(w_q) : '0);
         k_q   <= k_q + 1'b1;
       end else if (busy_q) begin
         // k = Q + 1: the add

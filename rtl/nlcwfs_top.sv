@@ -132,7 +132,7 @@ module nlcwfs_top #(
   logic            pupamp;
   logic [16:0]     relax;
   logic            tilt_on;
-  logic [MaxPlanes*39-1:0] tilt_w;
+  logic [MaxPlanes*39-1:0] tilt_w;  // TILT_W's low 39 bits (the frame control checks the rest)
   logic            start_ready;  // the passes may start: a0 (and a0 / K_n, and the tilt's slopes) done
   logic            frame_start, load_active, load_done, load_short, load_long, drain_active, drain_last;
   logic            a0_start, a0_done, pass_start, pass_columns, pass_from_init, pass_last, unload_active;
@@ -209,7 +209,6 @@ module nlcwfs_top #(
     .escape_shift_i  (r_escape_shift),
     .tilt_w_i        (r_tilt_w),
     .tilt_o          (tilt_on),
-    .tilt_w_o        (tilt_w),
     .planes_o        (planes),
     .crop_lo_o       (crop_lo),
     .crop_hi_o       (crop_hi),
@@ -260,8 +259,12 @@ module nlcwfs_top #(
   logic [35:0]          sum;
   localparam int unsigned TiltSumW = 2 * Log2N + 16;
   localparam int unsigned TiltMomW = 3 * Log2N + 16;
-  logic [MaxPlanes*TiltSumW-1:0] tilt_s;
-  logic [MaxPlanes*TiltMomW-1:0] tilt_x, tilt_y;
+  logic [PW-1:0]       tilt_plane;
+  logic [TiltSumW-1:0] tilt_s;
+  logic [TiltMomW-1:0] tilt_x, tilt_y;
+  for (genvar p = 0; p < MaxPlanes; p++) begin : g_tilt_w
+    assign tilt_w[39*p+:39] = r_tilt_w[64*p+:39];
+  end
   logic [AmpW-1:0]      a0;
   logic [1:0]           a0_sat;
 
@@ -298,6 +301,7 @@ module nlcwfs_top #(
     .phase_wrow_o (load_phase_wrow),
     .phase_wcol_o (load_phase_wcol),
     .sum_o        (sum),
+    .tilt_plane_i (tilt_plane),
     .tilt_s_o     (tilt_s),
     .tilt_x_o     (tilt_x),
     .tilt_y_o     (tilt_y),
@@ -364,6 +368,7 @@ module nlcwfs_top #(
       .rst_ni  (rst_ni),
       .start_i (a0_ready && tilt_on),
       .planes_i(planes),
+      .plane_o (tilt_plane),
       .s_i     (tilt_s),
       .x_i     (tilt_x),
       .y_i     (tilt_y),
@@ -377,6 +382,7 @@ module nlcwfs_top #(
     assign tilt_gx     = '0;
     assign tilt_gy     = '0;
     assign start_ready = a0_ready;
+    assign tilt_plane  = '0;
     logic unused_tilt;
     assign unused_tilt = ^{tilt_on, tilt_w, tilt_s, tilt_x, tilt_y};
   end
@@ -446,18 +452,15 @@ module nlcwfs_top #(
   logic [Lanes-1:0]       rot_valid;
   logic [Lanes*DataW-1:0] rot_re, rot_im;
   logic [Lanes*2-1:0]     rot_sat;
-  logic [Lanes*Log2N-1:0] rd_row_q, rd_col_q;
-  always_ff @(posedge clk_i) begin
-    rd_row_q <= rd_row;
-    rd_col_q <= rd_col;
-  end
+  logic [Lanes*Log2N-1:0] rd_col_q;  // the column of the data cycle's pixel
+  always_ff @(posedge clk_i) rd_col_q <= rd_col;
   assign rotating   = VariantUnits && tilt_on && pass_from_init;
   assign lane_valid = rotating ? rot_valid[0] : tok_q;  // lock step: lane 0's stands for all
   logic unused_rot_valid;
   assign unused_rot_valid = ^rot_valid;
   if (!VariantUnits) begin : g_no_rotators
     logic unused_tilt_path;
-    assign unused_tilt_path = ^{tilt_gx, tilt_gy, rd_row_q, rd_col_q};
+    assign unused_tilt_path = ^{tilt_gx, tilt_gy, rd_col_q};
   end
 
   // ---- the engines, one per lane, in lock step ----
@@ -480,6 +483,8 @@ module nlcwfs_top #(
     if (VariantUnits) begin : g_rotator
       nlcwfs_tilt_rotator #(
         .Log2N      (Log2N),
+        .Lanes      (Lanes),
+        .Lane       (i),
         .DataW      (DataW),
         .AmpW       (AmpW),
         .CordicIters(CordicIters),
@@ -490,10 +495,10 @@ module nlcwfs_top #(
       ) u_rotator (
         .clk_i  (clk_i),
         .rst_ni (rst_ni),
+        .clear_i(pass_start),
         .valid_i(rotating && tok_q),
         .pixel_i(pix_q),
         .pupil_i(pupil_bit[i]),
-        .row_i  (rd_row_q[i*Log2N+:Log2N]),
         .col_i  (rd_col_q[i*Log2N+:Log2N]),
         .gx_i   (tilt_gx),
         .gy_i   (tilt_gy),

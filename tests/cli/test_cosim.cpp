@@ -132,8 +132,8 @@ TEST_F(Cosim, TheEscapeRelaxationIsBitExact) {
 
 // The tilt start in the RTL (rtl/nlcwfs_tilt_slope.sv,
 // rtl/nlcwfs_tilt_rotator.sv): bit-exact against the C model, the load
-// 2 P (log2 N + 18) = 184 cycles longer and the first pass CordicIters + 4
-// = 20 (hls/cycles.hpp), as the cycle model says, and a start that changes
+// 2 P (log2 N + 18) = 184 cycles longer and the first pass CordicIters / 2
+// + 4 = 12 (hls/cycles.hpp), as the cycle model says, and a start that changes
 // the frame.
 TEST_F(Cosim, TheTiltStartIsBitExactWithItsCycles) {
   const std::vector<std::string> tilt{"cosim", "--json", "--screens", "2", "--start", "tilt"};
@@ -151,7 +151,7 @@ TEST_F(Cosim, TheTiltStartIsBitExactWithItsCycles) {
     EXPECT_EQ(s["cycles_per_frame"], s["cycles_model_frame"]);
     EXPECT_EQ(s["cycles_latency"], s["cycles_model_latency"]);
     EXPECT_EQ(s["cycles_per_frame"].get<long>(),
-              s["cycles_load"].get<long>() + s["iterations"].get<long>() * 11630 + 20 + 1025);
+              s["cycles_load"].get<long>() + s["iterations"].get<long>() * 11630 + 12 + 1025);
   }
   EXPECT_NE(ja["rms_wfe_nm"], jb["rms_wfe_nm"]);
 }

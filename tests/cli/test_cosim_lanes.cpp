@@ -78,7 +78,7 @@ TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
 // N = 32 ones), so the default configuration's --lanes 4 is refused in every
 // build.
 // The tilt start at 4 lanes: a rotator per lane, bit-exact, and its clocks
-// (2 P (log2 N + 18) = 184 at load, CordicIters + 4 = 20 in the first pass).
+// (2 P (log2 N + 18) = 184 at load, CordicIters / 2 + 4 = 12 in the first pass).
 TEST_F(CosimLanes, TheTiltStartIsBitExactAtFourLanes) {
   const Result r = nlcwfs({"cosim", "--json", "--lanes", "4", "--start", "tilt"});
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -88,7 +88,7 @@ TEST_F(CosimLanes, TheTiltStartIsBitExactAtFourLanes) {
   const json& s = j["per_screen"][0];
   EXPECT_EQ(s["cycles_load"], 1125 + 184);
   EXPECT_EQ(s["cycles_per_frame"], s["cycles_model_frame"]);
-  EXPECT_EQ(s["cycles_per_frame"].get<long>(), 1125 + 184 + s["iterations"].get<long>() * 10 * (256 + 139) + 20 + 257);
+  EXPECT_EQ(s["cycles_per_frame"].get<long>(), 1125 + 184 + s["iterations"].get<long>() * 10 * (256 + 139) + 12 + 257);
 }
 
 TEST_F(CosimLanes, RefusesALaneCountWithoutATop) {

@@ -2,8 +2,8 @@
 // 4, "The tilt start"): the rotation-mode direction bits reach the angle,
 // the centroid division is the exact truncated quotient, the slope words
 // are the double model's centroid tilt, the frame's clocks are the cycle
-// model's with the tilt (2 P kTiltStepClocks at load, kTiltLatency in the
-// first pass), the fixed engine stays within the double one's margin, and
+// model's with the tilt (2 P kTiltStepClocks at load, kTiltLatency = 8 + 4
+// in the first pass), the fixed engine stays within the double one's margin, and
 // bad words are refused by name.
 #include <gtest/gtest.h>
 
@@ -32,25 +32,29 @@ TEST(HlsTilt, DirectionBitsOfAnAngleRebuildIt) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<std::int64_t> any(-(std::int64_t(1) << (kB - 1)), (std::int64_t(1) << (kB - 1)) - 1);
   const auto amp = nlcwfs::from_raw<P::Amp>(std::int64_t(1) << (P::Wa - 3));  // a0 / K_n of about 1/8
-  const double k = double(fx::cordic_gain(P::kCordicIters));
+  constexpr int kI = P::kTiltIters;
+  static_assert(kI == 8, "the rotator takes half the tail's 16 steps");
+  const double k = double(fx::cordic_gain(kI));
   double worst_angle = 0, worst_field = 0;
   for (int n = 0; n < 20000; ++n) {
     const std::int64_t z = n < 4 ? std::int64_t(n) << (kB - 2) : any(rng);  // the quarter turns, then any
-    const auto dirs = fx::cordic_directions_of<P::kCordicIters, kB>(z);
-    const auto back = fx::cordic_angle<P::Angle, P::kCordicIters, P::kAngleGuard>(dirs);
+    const auto dirs = fx::cordic_directions_of<kI, kB>(z);
+    const double got = double(nlcwfs::raw_bits(fx::cordic_angle<nlcwfs::fixed<kB, 0>, kI, 0>(dirs))) /
+                       std::ldexp(1.0, kB);
     const double want = double(z) / std::ldexp(1.0, kB);  // turns
-    double d = back.to_double() - want;
+    double d = got - want;
     d -= std::nearbyint(d);
     worst_angle = std::max(worst_angle, std::abs(d));
-    const auto u = fx::cordic_rotate<P::kCordicIters, P::kCordicGuard, P::Data>(amp, dirs);
-    const double a = amp.to_double() * k, t = 2 * M_PI * want;
+    // The rotation by the angle the bits encode: the replay's own rounding.
+    const auto u = fx::cordic_rotate<kI, P::kCordicGuard, P::Data>(amp, dirs);
+    const double a = amp.to_double() * k, t = 2 * M_PI * got;
     worst_field = std::max(worst_field, std::hypot(u.re.to_double() - a * std::cos(t), u.im.to_double() - a * std::sin(t)));
   }
-  // The last step's angle, atan(2^-15) / 2 pi = 4.9e-6 turn, plus the angle
-  // word's rounding (2^-17 turn): under 2^-16 turn.
-  EXPECT_LT(worst_angle, std::ldexp(1.0, -16));
-  // In Data LSB (2^-17): the residual angle times the length (under 1 LSB
-  // here) plus the rotation's rounding (fx::CordicBounds, under 2 LSB).
+  // The last step's angle: the residual of 8 steps is within atan(2^-7)
+  // / 2 pi = 0.00124 turn (the table's words rounded to 2^-20).
+  EXPECT_LT(worst_angle, std::atan(std::ldexp(1.0, -(kI - 1))) / (2 * M_PI) + kI * std::ldexp(1.0, -kB));
+  EXPECT_GT(worst_angle, 0.5 * std::atan(std::ldexp(1.0, -(kI - 1))) / (2 * M_PI)) << "the bound is not loose";
+  // In Data LSB (2^-17): the rotation's rounding (fx::CordicBounds, under 2 LSB).
   EXPECT_LT(worst_field, 3 * std::ldexp(1.0, -17));
 }
 
@@ -123,7 +127,7 @@ TEST(HlsTilt, FrameClocksAreTheCycleModelsWithTheTilt) {
   ASSERT_TRUE(r.model.tilt);
   const CycleModel flat = CycleModel::of<P>(4);
   EXPECT_EQ(r.model.load() - flat.load(), 2 * 4 * (5 + 16 + 2));  // log2 32 + 16 quotient bits, + 2
-  EXPECT_EQ(r.cycles.pass_max, flat.pass() + P::kCordicIters + 4);
+  EXPECT_EQ(r.cycles.pass_max, flat.pass() + P::kCordicIters / 2 + 4);
   EXPECT_EQ(r.cycles.pass_min, flat.pass());
   EXPECT_EQ(r.cycles.load, r.model.load());
   EXPECT_EQ(r.cycles.total(), r.model.frame(r.status.iterations));
