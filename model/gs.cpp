@@ -44,6 +44,7 @@ GsConfig GsConfig::plain_loop() {
   g.pupil_amplitude = false;
   g.amplitude_relax = 1.0;
   g.escape_ratio = 0.0;
+  g.start = GsStart::flat;
   return g;
 }
 

@@ -74,10 +74,11 @@ struct GsConfig {
   // it against the setup.
   std::vector<int> order;
   // The start phase (docs/results.md, "The tilt start and the escape
-  // relaxation"): flat, or the centroids' tilt. Not yet in the kernel or the
-  // RTL (docs/architecture.md, section 8, "tilt start", says what they
-  // need); hls::reconstruct_fixed refuses it.
-  GsStart start = GsStart::flat;
+  // relaxation"): flat, or the centroids' tilt, the default (part of the
+  // product's method; it needs planes at two distances at least: a setup
+  // with one takes flat). In the C model and the RTL too (hls/tilt.hpp,
+  // rtl/nlcwfs_tilt_rotator.sv). plain_loop() starts flat.
+  GsStart start = GsStart::centroid_tilt;
   // Amplitude replacement on the whole grid, with amplitude 0 outside the
   // detector window (true), or on the window only (false).
   bool replace_whole_grid = false;

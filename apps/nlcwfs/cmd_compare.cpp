@@ -31,10 +31,11 @@ struct CompareOptions {
   bool sweep = false;
   CLI::Option* dr0 = nullptr;
   CLI::Option* oversample = nullptr;
-  // --pupil-amplitude, --relax, --escape-ratio: refused with --sweep-bits
+  // --pupil-amplitude, --relax, --escape-ratio, --start: refused with --sweep-bits
   CLI::Option* pupamp = nullptr;
   CLI::Option* relax = nullptr;
   CLI::Option* escape = nullptr;
+  CLI::Option* start = nullptr;
 };
 
 void write_json(const OutputFolder& folder, const std::string& name, const json& j) {
@@ -132,16 +133,18 @@ void run_sweep_command(const CompareOptions& o) {
                                 "other");
   // The width sweep's kernels have no GS variant units: the sweep runs the
   // plain loop on both engines (docs/usage.md, "compare").
-  if (o.pupamp->count() > 0 || o.relax->count() > 0 || o.escape->count() > 0)
-    throw std::invalid_argument(std::string(o.pupamp->count() > 0 ? "--pupil-amplitude"
-                                            : o.relax->count() > 0 ? "--relax"
-                                                                   : "--escape-ratio") +
+  if (o.pupamp->count() > 0 || o.relax->count() > 0 || o.escape->count() > 0 || o.start->count() > 0)
+    throw std::invalid_argument(std::string(o.pupamp->count() > 0   ? "--pupil-amplitude"
+                                            : o.relax->count() > 0  ? "--relax"
+                                            : o.escape->count() > 0 ? "--escape-ratio"
+                                                                    : "--start") +
                                 ": not used with --sweep-bits (the sweep runs the plain loop: its kernels have no "
                                 "GS variant units); allowed: one or the other");
   SensorOptions plain = o.sensor;
   plain.pupil_amplitude = "off";
   plain.relax = 1.0;
   plain.escape_ratio = 0.0;
+  plain.start = "flat";
   std::vector<double> d_r0s{4, 8};
   std::vector<int> ks{1, 4};
   if (o.dr0->count() > 0) d_r0s = {o.sensor.d_r0};
@@ -206,6 +209,7 @@ void register_compare(CLI::App& app) {
   o->pupamp = c->get_option("--pupil-amplitude");
   o->relax = c->get_option("--relax");
   o->escape = c->get_option("--escape-ratio");
+  o->start = c->get_option("--start");
   o->out.out = "compare";
   c->callback([o] { o->sweep ? run_sweep_command(*o) : run_compare(*o); });
 }

@@ -39,7 +39,7 @@ void add_sensor_flags(CLI::App* c, SensorOptions& o) {
   add_real(c, "--relax", o.relax, "GS: relaxation r of the amplitude replacement |U| + r (A - |U|), in (0, 2)",
            Bounds::positive(2.0));
   add_text(c, "--start", o.start,
-           "GS: start phase, flat or tilt (the tilt of the planes' intensity centroids; double and fixed engines)");
+           "GS: start phase, tilt (the default: the tilt of the planes' intensity centroids) or flat");
   add_real(c, "--escape-ratio", o.escape_ratio,
            "GS: run a loop at --escape-relax when the last change fell by less than this factor (0: off; "
            "the fixed engine and cosim take 2^(-s/2): 1, 0.7071, 0.5, 0.3536, ...)",

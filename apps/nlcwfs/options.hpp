@@ -61,7 +61,7 @@ struct SensorOptions {
   int max_iter = 20;
   std::string pupil_amplitude = "on";         // GsConfig::pupil_amplitude: on or off
   double relax = GsConfig::kDefaultRelax;     // GsConfig::amplitude_relax, in (0, 2)
-  std::string start = "flat";                 // GsConfig::start: flat or tilt
+  std::string start = "tilt";                 // GsConfig::start: flat or tilt (the default)
   double escape_ratio = GsConfig{}.escape_ratio;  // GsConfig::escape_ratio, 0 (off) or in (0, 10]
   double escape_relax = GsConfig{}.escape_relax;  // GsConfig::escape_relax, in (0, 2)
   std::string fft = kDefaultFft;

@@ -13,6 +13,7 @@
 //   config planes max_iter crop_lo crop_hi n_pupil tol_sq_n inv_npupil
 //   variants pupil_amplitude relax   the GS variants: 0 or 1, the Q1.16 word
 //   escape relax_escape escape_shift the escape relaxation: its Q1.16 word (0: off), the shift
+//   tilt on w0 .. w7              the tilt start: 0 or 1, the eight weight words
 //   twiddle k re im            N/2 lines, raw words of fixed<18, 2>
 //   transfer s i re im         (planes + 1) N lines, bit-reversed bins
 //   pupil a bit                N^2 lines
@@ -81,6 +82,17 @@ int main(int argc, char** argv) {
       unsigned word = 0;
       if (std::fscanf(f, "%u %d", &word, &cfg.escape_shift) != 2) break;
       cfg.relax_escape = word;
+    } else if (!std::strcmp(key, "tilt")) {
+      int on = 0;
+      if (std::fscanf(f, "%d", &on) != 1) break;
+      cfg.tilt_start = on != 0;
+      bool ok = true;
+      for (int p = 0; p < nlcwfs::hls::KernelConfig::kTiltWeights && ok; ++p) {
+        long long w = 0;
+        ok = std::fscanf(f, "%lld", &w) == 1;
+        cfg.tilt_weight[p] = w;
+      }
+      if (!ok) break;
     } else if (!std::strcmp(key, "twiddle") && std::fscanf(f, "%lld %lld %lld", &a, &b, &c) == 3) {
       g_twiddle[a] = coef(b, c);
     } else if (!std::strcmp(key, "transfer") && std::fscanf(f, "%lld %lld %lld %lld", &a, &b, &c, &d) == 4) {

@@ -46,7 +46,8 @@ TEST_F(Cosim, JsonKeysAndTheCycleModel) {
   EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
   EXPECT_EQ(j["n"], 32);
   // The default method runs on the top with the GS variant units: every pass
-  // 8 clocks longer, the load 19 (hls/cycles.hpp; docs/architecture.md).
+  // 8 clocks longer, the load 19, and the tilt start's 184 at load
+  // (hls/cycles.hpp; docs/architecture.md).
   EXPECT_EQ(j["pupil_amplitude"], true);
   EXPECT_EQ(j["variant_units"], true);
   EXPECT_EQ(j["cycles_per_iteration"], 11630);  // 10 passes of 1155 + 8
@@ -55,7 +56,7 @@ TEST_F(Cosim, JsonKeysAndTheCycleModel) {
   ASSERT_EQ(j["per_screen"].size(), 2u);
   for (const json& s : j["per_screen"]) {
     EXPECT_EQ(s["cycles_per_frame"], s["cycles_model_frame"]);
-    EXPECT_EQ(s["cycles_load"], 4178 + 19);
+    EXPECT_EQ(s["cycles_load"], 4178 + 19 + 184);
     EXPECT_EQ(s["cycles_unload"], 1025);
     EXPECT_LE(s["iterations"].get<int>(), 6);
   }
@@ -64,7 +65,7 @@ TEST_F(Cosim, JsonKeysAndTheCycleModel) {
 // The opt-out runs the plain loop on the plain N = 32 top: the cycle numbers
 // of the plain kernel, bit-exact against its C model.
 TEST_F(Cosim, PlainLoopOptOutRunsThePlainTop) {
-  const Result r = nlcwfs({"cosim", "--json", "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0"});
+  const Result r = nlcwfs({"cosim", "--json", "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0", "--start", "flat"});
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
@@ -136,8 +137,8 @@ TEST_F(Cosim, TheEscapeRelaxationIsBitExact) {
 // + 4 = 12 (hls/cycles.hpp), as the cycle model says, and a start that changes
 // the frame.
 TEST_F(Cosim, TheTiltStartIsBitExactWithItsCycles) {
-  const std::vector<std::string> tilt{"cosim", "--json", "--screens", "2", "--start", "tilt"};
-  const Result a = nlcwfs(tilt), b = nlcwfs({"cosim", "--json", "--screens", "2"});
+  const std::vector<std::string> tilt{"cosim", "--json", "--screens", "2"};  // the default start
+  const Result a = nlcwfs(tilt), b = nlcwfs({"cosim", "--json", "--screens", "2", "--start", "flat"});
   ASSERT_EQ(a.rc, 0) << a.err;
   ASSERT_EQ(b.rc, 0) << b.err;
   const json ja = json::parse(a.out), jb = json::parse(b.out);

@@ -53,21 +53,22 @@ void expect_four_lane_clocks(const json& j, int pass, int load, int tail) {
 }
 
 TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
-  // The default method: the variant units' 8 clocks a pass and 19 at load.
-  const Result r = nlcwfs({"cosim", "--json", "--lanes", "4"});
+  // The default method without its tilt start: the variant units' 8 clocks
+  // a pass and 19 at load (the tilt: TheTiltStartIsBitExactAtFourLanes).
+  const Result r = nlcwfs({"cosim", "--json", "--lanes", "4", "--start", "flat"});
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["variant_units"], true);
   expect_four_lane_clocks(j, 256 + 139, 1125, 101);
   // The same screen at one lane: the same phase, so the same residual.
-  const Result one = nlcwfs({"cosim", "--json"});
+  const Result one = nlcwfs({"cosim", "--json", "--start", "flat"});
   ASSERT_EQ(one.rc, 0) << one.err;
   const json k = json::parse(one.out);
   EXPECT_EQ(k["lanes"], 1);
   EXPECT_EQ(k["rms_wfe_nm"], j["rms_wfe_nm"]);
   EXPECT_EQ(k["iterations"], j["iterations"]);
   // The plain loop runs on the plain 4-lane top.
-  const Result plain = nlcwfs({"cosim", "--json", "--lanes", "4", "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0"});
+  const Result plain = nlcwfs({"cosim", "--json", "--lanes", "4", "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0", "--start", "flat"});
   ASSERT_EQ(plain.rc, 0) << plain.err;
   const json p = json::parse(plain.out);
   EXPECT_EQ(p["variant_units"], false);
@@ -80,7 +81,7 @@ TEST_F(CosimLanes, FourLanesBitExactWithTheirClocksAndLatency) {
 // The tilt start at 4 lanes: a rotator per lane, bit-exact, and its clocks
 // (2 P (log2 N + 18) = 184 at load, CordicIters / 2 + 4 = 12 in the first pass).
 TEST_F(CosimLanes, TheTiltStartIsBitExactAtFourLanes) {
-  const Result r = nlcwfs({"cosim", "--json", "--lanes", "4", "--start", "tilt"});
+  const Result r = nlcwfs({"cosim", "--json", "--lanes", "4"});  // the default start
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];

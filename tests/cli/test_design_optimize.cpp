@@ -104,9 +104,9 @@ TEST_F(DesignOptimize, StopsAtItsBudget) {
 
 TEST_F(DesignOptimize, SameOutputAtOneAndTwoThreads) {
   for (const std::vector<std::string>& more : {std::vector<std::string>{"--json"}, std::vector<std::string>{}}) {
-    // Two screens, so the two workers share each point's screens; 10 points, into the finer step
-    // (at tol 1 nm: at the default 4 nm this search spends the 10 in the first step).
-    const std::vector<std::string> two{"--screens", "2", "--evaluations", "10", "--tol", "1e-9"};
+    // Two screens, so the two workers share each point's screens; 12 points, into the finer step
+    // (at tol 1 nm; the default method's tilt start spends 9 in the first step, the flat start spent 8).
+    const std::vector<std::string> two{"--screens", "2", "--evaluations", "12", "--tol", "1e-9"};
     const Result a = ok(kSmall + more + two + std::vector<std::string>{"--threads", "1"});
     const Result b = ok(kSmall + more + two + std::vector<std::string>{"--threads", "2"});
     EXPECT_TRUE(contains(a.out, more.empty() ? "x1.1892" : "1.189207")) << a.out;  // it reached the finer step

@@ -44,7 +44,7 @@ TEST_F(JsonCounts, NotConvergedAndUnwrapFailuresAreCounted) {
   // screen 1 (seed 2) stagnates, its change never below 6.8 nm in 20 loops;
   // both unwrap.
   const json g = json::parse(ok({"reconstruct", "--oversample", "1", "--screens", "2", "--dr0", "4",
-                                 "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0",
+                                 "--pupil-amplitude", "off", "--relax", "1", "--escape-ratio", "0", "--start", "flat",
                                  "--planes=-58740.60150375939,58740.60150375939,-49812.03007518796,49812.03007518796",
                                  "--out", "good", "--json"})
                                  .out);

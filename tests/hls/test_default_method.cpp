@@ -24,22 +24,25 @@ namespace nlcwfs {
 namespace hls {
 namespace {
 
-TEST(DefaultMethod, DoubleModelDefaultsArePupilAmplitudeRelaxAndEscape) {
+TEST(DefaultMethod, DoubleModelDefaultsArePupilAmplitudeRelaxEscapeAndTilt) {
   const GsConfig g;
   EXPECT_TRUE(g.pupil_amplitude);
   EXPECT_EQ(g.amplitude_relax, GsConfig::kDefaultRelax);
   EXPECT_NE(GsConfig::kDefaultRelax, 1.0);
   EXPECT_EQ(g.escape_ratio, 0.5);
-  // Only the kernel's three variants: the fixed engine can run the default.
+  EXPECT_EQ(g.start, GsStart::centroid_tilt);
+  // Only the kernel's four variants: the fixed engine can run the default.
   GsConfig others = g;
   others.pupil_amplitude = false;
   others.amplitude_relax = 1.0;
   others.escape_ratio = 0.0;
+  others.start = GsStart::flat;
   EXPECT_EQ(others.variant_in_use(), "");
   const GsConfig plain = GsConfig::plain_loop();
   EXPECT_FALSE(plain.pupil_amplitude);
   EXPECT_EQ(plain.amplitude_relax, 1.0);
   EXPECT_EQ(plain.escape_ratio, 0.0);
+  EXPECT_EQ(plain.start, GsStart::flat);
   EXPECT_EQ(plain.variant_in_use(), "");
 }
 
@@ -107,7 +110,7 @@ TEST(DefaultMethod, FixedEngineRunsTheDefaultOnTheVariantKernel) {
   const FixedOutcome p = reconstruct_fixed(c.setup, GsConfig::plain_loop(), c.truth.intensities);
   EXPECT_EQ(d.cycles, d.cycles_model);
   EXPECT_EQ(p.cycles, p.cycles_model);
-  const CycleModel vm = CycleModel::of<VariantParams<32>>(4);
+  const CycleModel vm = CycleModel::of<VariantParams<32>>(4).with_tilt(true);  // the default starts from the tilt
   const CycleModel pm = CycleModel::of<DefaultParams<32>>(4);
   EXPECT_EQ(d.cycles, vm.frame(d.iterations));
   EXPECT_EQ(p.cycles, pm.frame(p.iterations));

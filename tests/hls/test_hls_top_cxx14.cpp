@@ -80,6 +80,9 @@ TEST(HlsTopCxx14, WritesVitisVectors) {
                static_cast<unsigned long long>(c.tol_sq_n), static_cast<unsigned long long>(c.inv_npupil));
   std::fprintf(o, "variants %d %u\n", c.pupil_amplitude ? 1 : 0, static_cast<unsigned>(c.relax));
   std::fprintf(o, "escape %u %d\n", static_cast<unsigned>(c.relax_escape), c.escape_shift);
+  std::fprintf(o, "tilt %d", c.tilt_start ? 1 : 0);
+  for (int p = 0; p < KernelConfig::kTiltWeights; ++p) std::fprintf(o, " %lld", static_cast<long long>(c.tilt_weight[p]));
+  std::fprintf(o, "\n");
   for (std::size_t k = 0; k < f.tables.twiddle_re.size(); ++k)
     std::fprintf(o, "twiddle %zu %lld %lld\n", k, static_cast<long long>(f.tables.twiddle_re[k]),
                  static_cast<long long>(f.tables.twiddle_im[k]));

@@ -46,6 +46,7 @@ TEST(GsVariants, RunIsIterateRepeated) {
   const GsCase& c = k1_case();
   GsConfig one;
   one.max_iter = 1;
+  one.start = GsStart::flat;
   const GsReconstructor gs(c.setup, one);
   const GsResult r = gs.run(c.truth.intensities);
   std::vector<Image> amplitudes;

@@ -254,6 +254,7 @@ TEST(UnwrapCuts, FixesIssue9sFailedScreen) {
   const Measurement m = simulate_measurement(setup, 1, make_phase_screen(sp, 524), FftBackend::fftw);
   GsConfig cfg;
   cfg.fft = FftBackend::fftw;
+  cfg.start = GsStart::flat;  // the reconstruction whose unwrap failed (the tilt start reaches another: 1.44 nm)
   const GsResult r = GsReconstructor(setup, cfg).run(m.intensities);
   const Score cuts = score_reconstruction(setup, r, m);
   const Score plain = score_reconstruction(setup, r, m, Unwrapper::least_squares);
