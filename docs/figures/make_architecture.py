@@ -563,18 +563,19 @@ def hardware():
           "note", size=8.6, mono=True, parent="tail")
 
     # Detector input: the load, once per frame; the start amplitude.
-    h.box("a0", 1.1, M[0], A[1], M[1], "start amplitude",
-          "sqrt(sum / n_pupil): serial\nmultiply and root, 59\ncycles, no DSP", "hw", size=7.8, module="nlcwfs_a0")
+    h.box("a0", 1.1, M[0], A[1], M[1], "start amplitude, tilt",
+          "a0 and the centroid tilt:\nserial divide, multiply,\nroot; no DSP", "hw", size=7.8,
+          module="nlcwfs_a0 + nlcwfs_tilt_slope")
     h.box("load", B[0], M[0], Cc[1], M[1], "load, once per frame",
-          "per word: A = sqrt(word) 2^-9 / K_N (square root\npipeline, 23 cycles, 1 DSP); plane 1: window sum\n"
-          "and phase clear; TLAST checks (short / long plane)", "hw", size=8.0,
+          "per word: A = sqrt(word) 2^-9 / K_N (square root\npipeline, 23 cycles, 1 DSP); window moments,\n"
+          "phase clear; TLAST checks (short / long plane)", "hw", size=8.0,
           module="nlcwfs_load + nlcwfs_sqrt_amp")
     h.box("s_axis", D[0], M[0], D[1], M[1], "detector input",
           "16-bit words, P planes,\nTLAST on each plane's last", "io", size=8.0, module="s_axis (AXI4-Stream)")
     yM = 0.5 * (M[0] + M[1])
     h.arrow("s_axis>load", [(D[0], yM - 0.3), (Cc[1], yM - 0.3)], ("s_axis", "load"))
     h.arrow("load>a0", [(B[0], yM - 0.3), (A[1], yM - 0.3)], ("load", "a0"), "sum", (4.15, yM + 0.2), size=8.0)
-    h.arrow("a0>fb", [(2.4, M[1]), (2.4, T[0])], ("a0", "fb"), "a0 on the pupil\n(first row pass)", (2.4, 6.55),
+    h.arrow("a0>fb", [(2.4, M[1]), (2.4, T[0])], ("a0", "fb"), "a0 e^(i tilt) on the\npupil (first row pass)", (2.4, 6.55),
             size=7.8)
     h.arrow("load>amp", [(7.9, M[0]), (7.9, 2.15), (21.0, 2.15), (21.0, R[0])], ("load", "amp"),
             "A_k at {plane, pixel}, during LOAD", (14.0, 2.15), size=8.0)
@@ -736,7 +737,7 @@ def rtl():
           size=8.6,
           title_x=5.6, parent="top")
     a.box("reader", 2.2, r3[0], 4.8, r3[1], "reader",
-          "read register;\nfirst pass of a\nframe: a0 where\nthe pupil bit is 1", "hw", size=8.4, parent="top")
+          "read register;\nfirst pass: a0\n(tilt: rotator)\non the pupil", "hw", size=8.4, parent="top")
     a.box("fft", 5.6, r3[0], 8.8, r3[1], "DIF FFT",
           "7 R2SDF stages, twiddle\nROMs (<cfg>_twiddle.mem);\n1 + 3 cycles for L >= 4", "hw", size=sz,
           module="nlcwfs_fft_dif", parent="lane")
