@@ -29,29 +29,31 @@ struct Row {
   double loops;
 };
 
+// tilt: the frames start from the tilt (its load clocks and the first
+// pass's rotator counted, hls/cycles.hpp).
 template <class P>
-void print_lane(const Row (&rows)[3]) {
-  const CycleModel m = CycleModel::of<P>(4);
+void print_lane(const Row (&rows)[3], bool tilt) {
+  const CycleModel m = CycleModel::of<P>(4).with_tilt(tilt);
   std::printf("| %d | %lld | %lld | %.0f | %.4f |", P::kLanes, static_cast<long long>(m.pass()),
               static_cast<long long>(m.iteration()), m.bound(), m.ratio_to_bound());
   for (const Row& r : rows) {
-    const double latency = double(m.latency(0)) + r.loops * double(m.iteration());
-    const double frame = double(m.frame(0)) + r.loops * double(m.iteration());
+    const double latency = double(m.latency(0) + m.first_pass_extra()) + r.loops * double(m.iteration());
+    const double frame = double(m.frame(0) + m.first_pass_extra()) + r.loops * double(m.iteration());
     std::printf(" %.3f | %.0f |", 1e6 * latency / CycleModel::kClockHz, CycleModel::kClockHz / frame);
   }
   std::printf("\n");
 }
 
 template <class Base>
-void table(const char* title, const Row (&rows)[3]) {
+void table(const char* title, const Row (&rows)[3], bool tilt) {
   std::printf("\n%s\n\n| L | pass clocks | loop clocks | bound | ratio |", title);
   for (const Row& r : rows) std::printf(" %s: latency (us) | %s: frames/s |", r.name, r.name);
   std::printf("\n|---|---|---|---|---|---|---|---|---|---|---|\n");
-  print_lane<typename Base::template WithLanes<1>>(rows);
-  print_lane<typename Base::template WithLanes<2>>(rows);
-  print_lane<typename Base::template WithLanes<4>>(rows);
-  print_lane<typename Base::template WithLanes<8>>(rows);
-  print_lane<typename Base::template WithLanes<16>>(rows);
+  print_lane<typename Base::template WithLanes<1>>(rows, tilt);
+  print_lane<typename Base::template WithLanes<2>>(rows, tilt);
+  print_lane<typename Base::template WithLanes<4>>(rows, tilt);
+  print_lane<typename Base::template WithLanes<8>>(rows, tilt);
+  print_lane<typename Base::template WithLanes<16>>(rows, tilt);
 }
 
 // One pass of S samples a lane and fill-and-flush depth d; a loop of
@@ -121,19 +123,20 @@ int main(int argc, char** argv) {
   // Defaults: the fixed engine's mean loops of docs/results.md (100 screens
   // from seed 501, K = 4): the plain loop in the paper's order 0123 at
   // tol 1 nm ("The plane order on both engines"), and the default method
-  // 3210,pupamp,relax=1.2 at its tol 6 nm on the design's planes ("The
-  // near planes": default 49.8 / 17.6 km, the paper's 180 / 47 km).
+  // (3210, pupamp, relax 1.2, the escape relaxation, the tilt start) at its
+  // tol 6 nm on the design's planes ("The tilt start in the C model and the
+  // RTL": default 49.8 / 17.6 km, the paper's 180 / 47 km).
   // The third column is the loop cap (20, the default max_iter): the
   // latency of a frame that does not converge, the worst case.
   const Row plain[3] = {{"default", arg(argc, argv, 1, 14.22)}, {"paper", arg(argc, argv, 2, 9.90)}, {"20 loops", 20}};
   const Row variant[3] = {
-      {"default", arg(argc, argv, 3, 6.92)}, {"paper", arg(argc, argv, 4, 4.39)}, {"20 loops", 20}};
+      {"default", arg(argc, argv, 3, 6.21)}, {"paper", arg(argc, argv, 4, 3.90)}, {"20 loops", 20}};
   std::printf("N 128, P 4, %.0f MHz; loops: plain %.2f (default) / %.2f (paper's planes), "
               "variant units %.2f / %.2f\n",
               CycleModel::kClockHz / 1e6, plain[0].loops, plain[1].loops, variant[0].loops, variant[1].loops);
-  table<nlcwfs::hls::DefaultParams<128>>("Plain kernel (DefaultParams<128>), GS order 0123, tol 1 nm:", plain);
-  table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method 3210,pupamp,relax=1.2, tol 6 nm:",
-                                         variant);
+  table<nlcwfs::hls::DefaultParams<128>>("Plain kernel (DefaultParams<128>), GS order 0123, tol 1 nm:", plain, false);
+  table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method (3210, pupamp, relax 1.2, escape, tilt start), tol 6 nm:",
+                                         variant, true);
   target_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
   return 0;
 }

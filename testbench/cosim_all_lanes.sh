@@ -5,7 +5,7 @@
 # N = 32 design of the tests, tests/cli/cli_test_util.hpp kN32Dr4: D/r0 = 4
 # at --n 32, a 30 px detector, its four planes) for both GS
 # methods (the default, on the tops with the variant units; the plain loop,
-# --pupil-amplitude off --relax 1, on the plain tops). Checks every screen
+# --pupil-amplitude off --relax 1 --escape-ratio 0 --start flat, on the plain tops). Checks every screen
 # bit-exact and the RTL's frame and latency clocks equal to the cycle
 # model's; prints a table (docs/results.md, "The lanes in the RTL,
 # cosimulated") and exits 1 if any check fails.
@@ -124,7 +124,7 @@ EOF
 }
 for l in "${lanes_list[@]}"; do
   cosim_row "$l" default "$(top_name "$l" v)"
-  cosim_row "$l" plain "$(top_name "$l" "")" --pupil-amplitude off --relax 1
+  cosim_row "$l" plain "$(top_name "$l" "")" --pupil-amplitude off --relax 1 --escape-ratio 0 --start flat
 done
 
 echo "N = 32, P = 4 (nlcwfs cosim ${config[*]} --screens $screens), 250 MHz assumed; compile: the top's generated C++, CPU s / wall s"

@@ -35,7 +35,8 @@ void add_sensor_flags(CLI::App* c, SensorOptions& o) {
   add_real(c, "--tol", o.tol, "GS tolerance: RMS wavefront change, m", Bounds::at_least(0.0));
   add_integer(c, "--max-iter", o.max_iter, "GS maximum iterations", 1, 100000);
   add_text(c, "--pupil-amplitude", o.pupil_amplitude,
-           "GS: reset the pupil amplitude every loop, on or off (off with --relax 1: the plain loop)");
+           "GS: reset the pupil amplitude every loop, on or off (off with --relax 1 --escape-ratio 0 --start flat: "
+           "the plain loop)");
   add_real(c, "--relax", o.relax, "GS: relaxation r of the amplitude replacement |U| + r (A - |U|), in (0, 2)",
            Bounds::positive(2.0));
   add_text(c, "--start", o.start,

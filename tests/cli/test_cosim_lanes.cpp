@@ -2,7 +2,7 @@
 // (N = 32). With Verilator: at L = 4 bit-exact, the keys lanes and
 // frame_latency_us, the clocks of hls/cycles.hpp at N = 32, P = 4, L = 4
 // (the default method on the top with the GS variant units: pass 395, load
-// 1125; the plain loop, --pupil-amplitude off --relax 1, on the plain top:
+// 1125; the plain loop, --pupil-amplitude off --relax 1 --escape-ratio 0 --start flat, on the plain top:
 // pass 387, load 1106; unload 257 on both) and the latency equal to the
 // model's;
 // an L without a Verilated top (lanes at N = 128), or not a lane count, exits
