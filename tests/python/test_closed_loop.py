@@ -53,8 +53,10 @@ def test_reconstructions_in_threads_match_the_serial_ones():
 
 def test_python_runs_while_a_thread_reconstructs():
     # With the GIL held for a whole reconstruction, this thread would stall
-    # for all of it; released, it only waits for the scheduler.
-    sensor = nlcwfs.Sensor(**SMALL)
+    # for all of it; released, it only waits for the scheduler. All 20 loops
+    # (tol 0): the default method converges in a few, and a call of a few
+    # milliseconds is within a loaded scheduler's gaps.
+    sensor = nlcwfs.Sensor(**SMALL, tol=0.0)
     frame = sensor.simulate(sensor.screen(0))
     start = time.perf_counter()
     sensor.reconstruct(frame, engine="fixed")
