@@ -278,10 +278,12 @@ struct KernelConfig {
   static constexpr int kTiltWeights = 8;  // >= every Params::kMaxPlanes (hls/tilt.hpp asserts it)
   static constexpr int kTiltWeightFrac = 40;
   static constexpr int kTiltWeightBits = 38;  // |weight| < 2^-2 turn per pixel^2: the product with a centroid fits 63 bits
+  static constexpr bool tilt_weight_fits(std::int64_t w) {
+    return w < (std::int64_t(1) << kTiltWeightBits) && w > -(std::int64_t(1) << kTiltWeightBits);
+  }
   constexpr bool tilt_weights_ok() const {
     for (int p = 0; p < kTiltWeights; ++p)
-      if (tilt_weight[p] >= (std::int64_t(1) << kTiltWeightBits) || tilt_weight[p] <= -(std::int64_t(1) << kTiltWeightBits))
-        return false;
+      if (!tilt_weight_fits(tilt_weight[p])) return false;
     return true;
   }
   constexpr bool variant_in_use() const {
@@ -339,8 +341,7 @@ struct KernelConfig {
                                     ": allowed a word 0 (off) or 1..2^17-1 and a shift 0..63");
       case ConfigRule::tilt:
         for (int p = 0; p < kTiltWeights; ++p)
-          if (tilt_weight[p] >= (std::int64_t(1) << kTiltWeightBits) ||
-              tilt_weight[p] <= -(std::int64_t(1) << kTiltWeightBits))
+          if (!tilt_weight_fits(tilt_weight[p]))
             throw std::invalid_argument("hls kernel: tilt weight " + std::to_string(p) + " = " +
                                         std::to_string(tilt_weight[p]) + ": allowed |word| < 2^" +
                                         std::to_string(kTiltWeightBits) + " (" + std::to_string(kTiltWeightFrac) +
