@@ -9,8 +9,9 @@
 // A third table is the case for the 1.03 target (docs/architecture.md,
 // section 8): from the cycle model's S = N^2 / L and d = pass - S, what a
 // loop would be with one barrier a plane (the row/column order alternated)
-// and with two frames interleaved in the engine; schedules derived from the
-// model's figures, not built.
+// and with two frames interleaved in the engine; a fourth, the passes
+// overlapped (the next pass starts once what it reads is written). These
+// schedules are derived from the model's figures, not built.
 //   bench_hls_lanes [loops_plain_default loops_plain_paper loops_variant_default loops_variant_paper]
 #include <cstdint>
 #include <cstdio>
@@ -29,6 +30,14 @@ struct Row {
   double loops;
 };
 
+// The largest loop cap (max_iter) at which a frame that runs to the cap
+// still ends within `seconds` of its last input word: the cap that makes
+// the latency a guarantee rather than a mean.
+std::int64_t loops_within(const CycleModel& m, double seconds) {
+  const double budget = seconds * CycleModel::kClockHz - double(m.latency(0) + m.first_pass_extra());
+  return budget < 0 ? 0 : static_cast<std::int64_t>(budget / double(m.iteration()));
+}
+
 // tilt: the frames start from the tilt (its load clocks and the first
 // pass's rotator counted, hls/cycles.hpp).
 template <class P>
@@ -41,14 +50,14 @@ void print_lane(const Row (&rows)[3], bool tilt) {
     const double frame = double(m.frame(0) + m.first_pass_extra()) + r.loops * double(m.iteration());
     std::printf(" %.3f | %.0f |", 1e6 * latency / CycleModel::kClockHz, CycleModel::kClockHz / frame);
   }
-  std::printf("\n");
+  std::printf(" %lld |\n", static_cast<long long>(loops_within(m, 1e-3)));
 }
 
 template <class Base>
 void table(const char* title, const Row (&rows)[3], bool tilt) {
   std::printf("\n%s\n\n| L | pass clocks | loop clocks | bound | ratio |", title);
   for (const Row& r : rows) std::printf(" %s: latency (us) | %s: frames/s |", r.name, r.name);
-  std::printf("\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(" loop cap within 1 ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   print_lane<typename Base::template WithLanes<1>>(rows, tilt);
   print_lane<typename Base::template WithLanes<2>>(rows, tilt);
   print_lane<typename Base::template WithLanes<4>>(rows, tilt);
@@ -102,6 +111,58 @@ void target_table(double loops) {
   print_target<typename Base::template WithLanes<16>>(loops);
 }
 
+// Passes overlapped (docs/architecture.md, section 8): the next pass starts
+// reading G clocks after this one's last read instead of d, as soon as every
+// word it reads has been written. The pipeline then never drains: the next
+// pass's tokens (G junk tokens, then its reads) push this pass's last lines
+// out of the SDF delay lines, so the read-to-write delay stays d. Lane l of
+// the column pass reads row r of column c (c = hL + l) at T + hN + r; the row
+// pass wrote it at gN + c + d (r = gL + l'); the tightest pair is the last
+// row group (g = N/L - 1, l' = 0) and the first columns (h = 0, l = L - 1):
+//   G = d - 2 N + 2 L.
+// The values are the built schedule's (only the start clocks move). Two ways
+// to keep each SDF stage's group boundaries on the line boundaries: restart
+// the stage counters at the next pass's first token (safe when G >= N/2, the
+// longest delay line, so the last line has left it) or make G a multiple of
+// N (no new control). The stop decision at a loop's end is known at S + d,
+// before the next pass's first write at S + G + d, so no loop barrier is
+// needed either; the frame's last pass still drains (d - G more clocks).
+template <class P>
+void print_overlap(double loops) {
+  const CycleModel m = CycleModel::of<P>(4);
+  const std::int64_t s = m.samples(), d = m.pass() - s, n = m.n, lanes = m.lanes;
+  const std::int64_t passes = 2 * (m.planes + 1);
+  std::int64_t gap = d - 2 * n + 2 * lanes;
+  if (gap < n / 2) gap = n / 2;  // the restart needs the longest delay line empty
+  const std::int64_t aligned = ((gap + n - 1) / n) * n;
+  const double loop = double(passes * (s + gap));
+  const double latency = double(m.latency(0)) + (d - gap) + loops * loop;
+  const double cap = double(m.latency(0)) + (d - gap) + 20.0 * loop;
+  const double frame = double(m.frame(0)) + (d - gap) + loops * loop;
+  const double budget = 1e-3 * CycleModel::kClockHz - double(m.latency(0) + d - gap);
+  std::printf("| %d | %lld | %lld | %lld | %.1f | %.4f | %lld | %.4f | %.0f | %.1f | %.1f | %.0f | %lld |\n", P::kLanes,
+              static_cast<long long>(s), static_cast<long long>(d), static_cast<long long>(gap), 0.03 * double(s),
+              double(s + gap) / double(s), static_cast<long long>(aligned), double(s + aligned) / double(s), loop,
+              1e6 * latency / CycleModel::kClockHz, 1e6 * cap / CycleModel::kClockHz, CycleModel::kClockHz / frame,
+              static_cast<long long>(budget / loop));
+}
+
+template <class Base>
+void overlap_table(double loops) {
+  std::printf("\nPasses overlapped (DefaultParams<128>, P 4; derived from the model's S and d, not built): "
+              "latency at %.2f loops and at 20\n\n",
+              loops);
+  std::printf("| L | S | d | G = d - 2N + 2L | G allowed for 1.03 | ratio, restarted stages | G, a multiple of N | "
+              "ratio, aligned | loop clocks | latency (us) | latency at 20 loops (us) | frames/s | "
+              "loop cap within 1 ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  print_overlap<typename Base::template WithLanes<1>>(loops);
+  print_overlap<typename Base::template WithLanes<2>>(loops);
+  print_overlap<typename Base::template WithLanes<4>>(loops);
+  print_overlap<typename Base::template WithLanes<8>>(loops);
+  print_overlap<typename Base::template WithLanes<16>>(loops);
+}
+
 double arg(int argc, char** argv, int i, double fallback) {
   if (argc <= i) return fallback;
   char* end = nullptr;
@@ -138,5 +199,6 @@ int main(int argc, char** argv) {
   table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method (3210, pupamp, relax 1.2, escape, tilt start), tol 6 nm:",
                                          variant, true);
   target_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
+  overlap_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
   return 0;
 }

@@ -32,10 +32,11 @@
 //                                   at a time (a start during a frame is ignored)
 // Lower bound with L lanes of one sample per clock:
 //   bound     = 2 (P + 1) N^2 / L per iteration; efficiency = bound / iteration.
-// Passes do not overlap: a corner turn needs the previous pass's last sample
-// written before the next pass can read its first column; the flush and fill
-// d = pass - N^2 / L are the price, a share d L / N^2 of the bound (2.1% at
-// N = 128, L = 1; 33% at L = 16).
+// Passes do not overlap as built: each starts when the one before has
+// written its last sample, so the fill and flush d = pass - N^2 / L are paid
+// every pass, a share d L / N^2 of the bound (2.1% at N = 128, L = 1; 33% at
+// L = 16). The corner turn itself needs less: docs/architecture.md section 8,
+// "Overlapped passes" (measured in tests/hls/test_hls_overlap.cpp).
 #pragma once
 
 #include <cstdint>

@@ -111,6 +111,17 @@ class PassEngine {
   static constexpr int kPassClocks = static_cast<int>(CycleModel::of<P>(1).pass());
   using Banks = BanksOf<P>;
 
+#ifndef __SYNTHESIS__
+  // Host only: the clock (1-based, within the pass) in which each pixel
+  // (row * N + col) is read and written, for the overlap analysis of
+  // docs/architecture.md section 8 (tests/hls/test_hls_overlap.cpp).
+  struct AccessClocks {
+    long* read;   // N^2 entries
+    long* write;  // N^2 entries
+  };
+  void record_access(AccessClocks* a) { access_ = a; }
+#endif
+
   // Runs one pass; returns its clock count. `metric` (support mode) receives
   // the sum over the pupil of the squared angle change, in angle LSB^2.
   long run(const PassSpec& spec, const PassInputs<P>& in, Memories<P>& mem, SaturationCounter& sat_out,
@@ -163,7 +174,12 @@ class PassEngine {
       ++clocks;
       // writer
       if (lanes_agree(tail_out_)) {
-        for (int l = 0; l < kL; ++l) mem.frame[index(written, l, spec.columns)] = tail_out_[l].take();
+        for (int l = 0; l < kL; ++l) {
+          mem.frame[index(written, l, spec.columns)] = tail_out_[l].take();
+#ifndef __SYNTHESIS__
+          if (access_) access_->write[pixel(written, l, spec.columns)] = clocks;
+#endif
+        }
         ++written;
       }
       // tail
@@ -210,6 +226,9 @@ class PassEngine {
             } else {
               x = mem.frame[Banks::index(px.row, px.col)];
             }
+#ifndef __SYNTHESIS__
+            if (access_) access_->read[px.row * kN + px.col] = clocks;
+#endif
           }
           if (rotator) {
             DataC o;
@@ -236,6 +255,10 @@ class PassEngine {
   static int index(long j, int lane, bool columns) {
     const LanePixel<P> px = LanePixel<P>::of(j, lane, columns);
     return Banks::index(px.row, px.col);
+  }
+  static int pixel(long j, int lane, bool columns) {
+    const LanePixel<P> px = LanePixel<P>::of(j, lane, columns);
+    return px.row * kN + px.col;
   }
 
   // Whether the lanes' links hold a word; lock step means they all agree
@@ -278,6 +301,9 @@ class PassEngine {
   DitChain<P> dit_[kL];
   LatencyLine<DataC, P::kTailLatency> tail_line_[kL];
   Link<DataC> tail_out_[kL];
+#ifndef __SYNTHESIS__
+  AccessClocks* access_ = nullptr;
+#endif
 };
 
 }  // namespace hls
