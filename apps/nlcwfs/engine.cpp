@@ -86,10 +86,7 @@ void check_kernel_method(const GsConfig& gs, const std::string& who) {
 void check_fixed_supported(int n, const hls::FixedWidths& w, const GsConfig& gs) {
   check_kernel_method(gs, "fixed engine");
   check_plain_supported(n, w);
-  const bool variants = gs.pupil_amplitude ||
-                        hls::KernelConfig::relax_word(gs.amplitude_relax) != hls::KernelConfig::kRelaxOne ||
-                        gs.escape_ratio != 0.0 || gs.start != GsStart::flat;
-  if (variants && !hls::find_instance(n, w, true))
+  if (hls::needs_variant_units(gs) && !hls::find_instance(n, w, true))
     throw std::invalid_argument("fixed engine: the GS variants (--pupil-amplitude " +
                                 std::string(gs.pupil_amplitude ? "on" : "off") + ", --relax " +
                                 format_g(gs.amplitude_relax) + ", --escape-ratio " + format_g(gs.escape_ratio) +

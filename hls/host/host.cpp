@@ -143,6 +143,11 @@ TableWords host_tables(const SensorSetup& setup, const GsConfig& config, const F
   return t;
 }
 
+bool needs_variant_units(const GsConfig& config) {
+  return config.pupil_amplitude || KernelConfig::relax_word(config.amplitude_relax) != KernelConfig::kRelaxOne ||
+         config.escape_ratio != 0.0 || config.start != GsStart::flat;
+}
+
 FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
                                const std::vector<Image>& intensities, const FixedWidths& widths) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -159,9 +164,7 @@ FixedOutcome reconstruct_fixed(const SensorSetup& setup, const GsConfig& config,
     throw std::invalid_argument("hls host: the GS variant '" + others.variant_in_use() +
                                 "' is not in the fixed-point kernel; allowed: pupil_amplitude, amplitude_relax, "
                                 "escape_ratio and start (the others at their default value)");
-  const std::uint32_t relax = KernelConfig::relax_word(config.amplitude_relax);
-  const bool variant_units = config.pupil_amplitude || relax != KernelConfig::kRelaxOne ||
-                             config.escape_ratio != 0.0 || config.start != GsStart::flat;
+  const bool variant_units = needs_variant_units(config);
   const int n = setup.grid.n;
   const KernelInstance* inst = find_instance(n, widths, variant_units);
   if (!inst && variant_units) {

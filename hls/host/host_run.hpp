@@ -126,6 +126,11 @@ std::vector<double> tilt_weights(const SensorSetup& setup);
 // became default, and what did not").
 TableWords host_tables(const SensorSetup& setup, const GsConfig& config, const FixedWidths& widths);
 
+// Whether `config` runs only on a kernel with the GS variant units: the
+// pupil-amplitude reset, a relax word other than 1, the escape relaxation or
+// the tilt start (docs/architecture.md section 5, "The GS variant units").
+bool needs_variant_units(const GsConfig& config);
+
 // Find the instance for n and widths, with or without the GS variant units, or nullptr.
 const KernelInstance* find_instance(int n, const FixedWidths& w, bool variant_units = false);
 
