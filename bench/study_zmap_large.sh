@@ -8,11 +8,12 @@
 #   D/r0 = 32: a 3 x 3 map, Z_near = Z_T, 2 Z_T, 4 Z_T (0.92-3.67 km) and
 #              Z_far = 31.4, 49.8, 79.1 km (factors of 4^(1/3) around
 #              C D^2/lambda), every cell on the detector of the 79.1 km
-#              plane, grids of 1536 to 2880 px, the truth at --oversample 2
+#              plane, grids of 1536, 1800 and 2880 px, the truth at --oversample 2
 #              (3.0 GB a worker at the largest grid; 4 would need more
 #              than twice that);
 #   D/r0 = 64: the design's cell alone (0.92 / 49.8 km), a 7200 px grid,
-#              the truth at --oversample 1: 13.9 GB, so one worker.
+#              the truth at --oversample 1: 7.3 GB at its peak (the
+#              memory check estimates 13.9), so one worker.
 # Every run resumes its store, so a stopped benchmark goes on where it was.
 #
 #   bash bench/study_zmap_large.sh build/apps/nlcwfs/nlcwfs 32 [out_dir] [extra study flags...]
