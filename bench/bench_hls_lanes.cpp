@@ -30,6 +30,16 @@ struct Row {
   double loops;
 };
 
+// Calls f(P{}) for P = Base at L = 1, 2, 4, 8, 16: one table row each.
+template <class Base, class F>
+void each_lane(F f) {
+  f(typename Base::template WithLanes<1>{});
+  f(typename Base::template WithLanes<2>{});
+  f(typename Base::template WithLanes<4>{});
+  f(typename Base::template WithLanes<8>{});
+  f(typename Base::template WithLanes<16>{});
+}
+
 // The largest loop cap (max_iter) at which a frame that runs to the cap
 // still ends within `seconds` of its last input word: the cap that makes
 // the latency a guarantee rather than a mean.
@@ -58,11 +68,7 @@ void table(const char* title, const Row (&rows)[3], bool tilt) {
   std::printf("\n%s\n\n| L | pass clocks | loop clocks | bound | ratio |", title);
   for (const Row& r : rows) std::printf(" %s: latency (us) | %s: frames/s |", r.name, r.name);
   std::printf(" loop cap within 1 ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  print_lane<typename Base::template WithLanes<1>>(rows, tilt);
-  print_lane<typename Base::template WithLanes<2>>(rows, tilt);
-  print_lane<typename Base::template WithLanes<4>>(rows, tilt);
-  print_lane<typename Base::template WithLanes<8>>(rows, tilt);
-  print_lane<typename Base::template WithLanes<16>>(rows, tilt);
+  each_lane<Base>([&](auto p) { print_lane<decltype(p)>(rows, tilt); });
 }
 
 // One pass of S samples a lane and fill-and-flush depth d; a loop of
@@ -104,11 +110,7 @@ void target_table(double loops) {
               "ratio two frames interleaved (throughput) | loop clocks of a frame, interleaved | "
               "latency as built (us) | latency interleaved (us) | frames/s as built | frames/s interleaved |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  print_target<typename Base::template WithLanes<1>>(loops);
-  print_target<typename Base::template WithLanes<2>>(loops);
-  print_target<typename Base::template WithLanes<4>>(loops);
-  print_target<typename Base::template WithLanes<8>>(loops);
-  print_target<typename Base::template WithLanes<16>>(loops);
+  each_lane<Base>([&](auto p) { print_target<decltype(p)>(loops); });
 }
 
 // Passes overlapped (docs/architecture.md, section 8): the next pass starts
@@ -156,11 +158,7 @@ void overlap_table(double loops) {
               "ratio, aligned | loop clocks | latency (us) | latency at 20 loops (us) | frames/s | "
               "loop cap within 1 ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  print_overlap<typename Base::template WithLanes<1>>(loops);
-  print_overlap<typename Base::template WithLanes<2>>(loops);
-  print_overlap<typename Base::template WithLanes<4>>(loops);
-  print_overlap<typename Base::template WithLanes<8>>(loops);
-  print_overlap<typename Base::template WithLanes<16>>(loops);
+  each_lane<Base>([&](auto p) { print_overlap<decltype(p)>(loops); });
 }
 
 double arg(int argc, char** argv, int i, double fallback) {
