@@ -42,10 +42,11 @@ void each_lane(F f) {
 
 // The largest loop cap (max_iter) at which a frame that runs to the cap
 // still ends within `seconds` of its last input word: the cap that makes
-// the latency a guarantee rather than a mean.
-std::int64_t loops_within(const CycleModel& m, double seconds) {
-  const double budget = seconds * CycleModel::kClockHz - double(m.latency(0) + m.first_pass_extra());
-  return budget < 0 ? 0 : static_cast<std::int64_t>(budget / double(m.iteration()));
+// the latency a guarantee rather than a mean. `fixed` is the latency at 0
+// loops, `loop` the clocks of one loop.
+std::int64_t loops_within(double fixed, double loop, double seconds) {
+  const double budget = seconds * CycleModel::kClockHz - fixed;
+  return budget < 0 ? 0 : static_cast<std::int64_t>(budget / loop);
 }
 
 // tilt: the frames start from the tilt (its load clocks and the first
@@ -60,7 +61,8 @@ void print_lane(const Row (&rows)[3], bool tilt) {
     const double frame = double(m.frame(0) + m.first_pass_extra()) + r.loops * double(m.iteration());
     std::printf(" %.3f | %.0f |", 1e6 * latency / CycleModel::kClockHz, CycleModel::kClockHz / frame);
   }
-  std::printf(" %lld |\n", static_cast<long long>(loops_within(m, 1e-3)));
+  std::printf(" %lld |\n", static_cast<long long>(loops_within(double(m.latency(0) + m.first_pass_extra()),
+                                                               double(m.iteration()), 1e-3)));
 }
 
 template <class Base>
@@ -141,12 +143,11 @@ void print_overlap(double loops) {
   const double latency = double(m.latency(0)) + (d - gap) + loops * loop;
   const double cap = double(m.latency(0)) + (d - gap) + 20.0 * loop;
   const double frame = double(m.frame(0)) + (d - gap) + loops * loop;
-  const double budget = 1e-3 * CycleModel::kClockHz - double(m.latency(0) + d - gap);
   std::printf("| %d | %lld | %lld | %lld | %.1f | %.4f | %lld | %.4f | %.0f | %.1f | %.1f | %.0f | %lld |\n", P::kLanes,
               static_cast<long long>(s), static_cast<long long>(d), static_cast<long long>(gap), 0.03 * double(s),
               double(s + gap) / double(s), static_cast<long long>(aligned), double(s + aligned) / double(s), loop,
               1e6 * latency / CycleModel::kClockHz, 1e6 * cap / CycleModel::kClockHz, CycleModel::kClockHz / frame,
-              static_cast<long long>(budget / loop));
+              static_cast<long long>(loops_within(double(m.latency(0) + d - gap), loop, 1e-3)));
 }
 
 template <class Base>

@@ -23,7 +23,6 @@ namespace nlcwfs {
 namespace hls {
 namespace {
 
-template <class P>
 struct Recorded {
   std::vector<long> read, write;
   long clocks = 0;
@@ -31,13 +30,13 @@ struct Recorded {
 
 // One pass on a zero buffer with every pixel's read and write clock.
 template <class P>
-Recorded<P> record(bool columns) {
+Recorded record(bool columns) {
   auto tab = std::make_unique<Tables<P>>();
   tab->config.crop_lo = 0;
   tab->config.crop_hi = P::N;
   auto mem = std::make_unique<Memories<P>>();
   auto engine = std::make_unique<PassEngine<P>>();
-  Recorded<P> r;
+  Recorded r;
   r.read.assign(P::kPixels, -1);
   r.write.assign(P::kPixels, -1);
   typename PassEngine<P>::AccessClocks access{r.read.data(), r.write.data()};
@@ -53,7 +52,7 @@ Recorded<P> record(bool columns) {
 // The smallest G for which `next`, started G clocks after `first`'s last
 // read, reads every pixel in a clock after `first` wrote it.
 template <class P>
-long smallest_gap(const Recorded<P>& first, const Recorded<P>& next) {
+long smallest_gap(const Recorded& first, const Recorded& next) {
   const long s = long(P::kPixels) / P::kLanes;
   long worst = 0;
   for (int a = 0; a < P::kPixels; ++a) worst = std::max(worst, first.write[a] - next.read[a]);
@@ -64,7 +63,7 @@ template <class P>
 void overlap_gap_is_derived_one() {
   const long n = P::N, lanes = P::kLanes, s = long(P::kPixels) / P::kLanes;
   const long d = CycleModel::of<P>(4).pass() - s;
-  const Recorded<P> rows = record<P>(false), cols = record<P>(true);
+  const Recorded rows = record<P>(false), cols = record<P>(true);
   ASSERT_EQ(rows.clocks, s + d);
   for (int a = 0; a < P::kPixels; ++a) {
     ASSERT_GE(rows.read[a], 1) << "pixel " << a << " never read";
@@ -72,8 +71,8 @@ void overlap_gap_is_derived_one() {
     ASSERT_EQ(cols.write[a] - cols.read[a], d) << "column pass, pixel " << a;
   }
   const long derived = d - 2 * n + 2 * lanes;
-  EXPECT_EQ(smallest_gap(rows, cols), derived) << "N " << n << ", L " << lanes;
-  EXPECT_EQ(smallest_gap(cols, rows), derived) << "N " << n << ", L " << lanes;
+  EXPECT_EQ(smallest_gap<P>(rows, cols), derived) << "N " << n << ", L " << lanes;
+  EXPECT_EQ(smallest_gap<P>(cols, rows), derived) << "N " << n << ", L " << lanes;
   std::printf("N %ld, L %ld: d %ld, smallest gap between passes %ld (%.4f of the bound, %.4f as built)\n", n, lanes,
               d, derived, double(s + derived) / double(s), double(s + d) / double(s));
 }
