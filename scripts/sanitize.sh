@@ -3,7 +3,8 @@
 # and UndefinedBehaviorSanitizer, no recovery (the first report fails the
 # test), at -O1 with line tables only (-g1: file and line in the reports; a
 # full -O2 -g build of the template-heavy fixed tests takes several times
-# longer to compile), in build-asan/. Only what those labels need is built
+# longer to compile; five of them compile at -O0, tests/CMakeLists.txt),
+# in build-asan/. Only what those labels need is built
 # (no benches, no Verilator models, no width-sweep kernel instances), so the
 # job fits CI's budget; scripts/test.sh runs it after the main tests and
 # docs/usage.md says what it costs.

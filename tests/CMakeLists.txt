@@ -34,6 +34,18 @@ endfunction()
 
 nlcwfs_add_tests(model nlcwfs_model)
 nlcwfs_add_tests(fixed nlcwfs_fixedpoint)
+# In the sanitizer build (scripts/sanitize.sh: -O1 and -fsanitize in
+# CMAKE_CXX_FLAGS) the format-by-format tests compile at -O0: they are
+# hundreds of template instances that run in seconds, and -O1 made
+# test_fixed_full_width alone take 356 s of the job (137 s at -O0, and it
+# runs in 0.3 s). The sanitizers instrument -O0 code as well; the last -O
+# on the command line wins.
+if(CMAKE_CXX_FLAGS MATCHES "fsanitize=")
+  foreach(name test_fixed_full_width test_fixed_ties test_fixed_wide test_fixed_exhaustive_convert
+               test_fixed_exhaustive_arith)
+    target_compile_options(${name} PRIVATE -O0)
+  endforeach()
+endif()
 nlcwfs_add_tests(cli nlcwfs_io nlcwfs_model)
 nlcwfs_add_tests(hls nlcwfs_hls)
 # The mpi label (tests/mpi/): studies under mpirun against threaded runs,
