@@ -14,8 +14,19 @@
 //                                   have one (hls/params.hpp has_multiplier)
 //             + kTailLatency        the CORDIC tail's pipeline (with the
 //                                   variant units: + kRelaxLatency)
-//   iteration = 2 (P + 1) pass      (P propagations to the planes, one back;
-//                                    a row pass and a column pass each)
+//   fill d    = pass - N^2 / L      a pixel's clocks from entering the pipe
+//                                   to its write (the pipe is a pure delay)
+//   gap G     = d                   junk tokens between a pass's last pixel
+//                                   and the next pass's first: back to back,
+//                                   the next starts after the last write
+//             = max(d - 2 (N - 1) + 2 (L - 1), N / 2)
+//                                   with Params::kOverlapPasses: the next
+//                                   starts once every pixel it reads is
+//                                   written, and the longest SDF line (N / 2)
+//                                   has emptied (docs/architecture.md
+//                                   section 8, "Overlapped passes")
+//   iteration = 2 (P + 1) (N^2 / L + G)   (P propagations to the planes, one
+//                                   back; a row pass and a column pass each)
 //   load      = P N^2 / L           detector words, L per clock
 //             + kSqrtLatency        the last amplitude's square root
 //             + kMeanLatency        the serial 1/n_pupil multiply for a0
@@ -24,6 +35,9 @@
 //             + 2 P kTiltStepClocks with the tilt start: the centroid slopes
 //   unload    = N^2 / L + kUnloadLatency   phase words out, L per clock, after one read clock
 //   frame     = load + iterations * iteration + unload
+//             + d - G               the frame's last pass drains (0 back to
+//                                   back; overlapped, the pass the reader
+//                                   has begun after it is dropped)
 //             + kTiltLatency        with the tilt start: the rotator, in the
 //                                   frame's first pass (hls/tilt.hpp)
 //   latency   = frame - P N^2 / L   from the clock of the last input word to
@@ -32,11 +46,10 @@
 //                                   at a time (a start during a frame is ignored)
 // Lower bound with L lanes of one sample per clock:
 //   bound     = 2 (P + 1) N^2 / L per iteration; efficiency = bound / iteration.
-// Passes do not overlap as built: each starts when the one before has
-// written its last sample, so the fill and flush d = pass - N^2 / L are paid
-// every pass, a share d L / N^2 of the bound (2.1% at N = 128, L = 1; 33% at
-// L = 16). The corner turn itself needs less: docs/architecture.md section 8,
-// "Overlapped passes" (measured in tests/hls/test_hls_overlap.cpp).
+// Back to back (the RTL's schedule), the fill d is paid every pass, a share
+// d L / N^2 of the bound (2.1% at N = 128, L = 1; 33% at L = 16).
+// Overlapped, only G is (0.5% .. 11.2%); what it cannot shorten is the
+// pipe's registers and the lanes' skew (docs/architecture.md section 8).
 #pragma once
 
 #include <cstdint>
@@ -54,13 +67,14 @@ struct CycleModel {
   int lanes = 1;
   int tilt_step = 0, tilt_latency = 0;  // the tilt start's (0: a kernel without it)
   bool tilt = false;                    // KernelConfig::tilt_start
+  bool overlap = false;                 // Params::kOverlapPasses
 
   template <class P>
   static constexpr CycleModel of(int planes) {
     return CycleModel{P::N,           P::kLog2N,          planes,          P::kMulLatency,
                       P::kTwiddleStages, P::kTailLatency, P::kSqrtLatency, P::kMeanLatency,
                       P::kA0Latency,  P::kUnloadLatency,  P::kA0GainLatency, P::kLanes,
-                      P::kTiltStepClocks, P::kTiltLatency,    false};
+                      P::kTiltStepClocks, P::kTiltLatency,    false,          P::kOverlapPasses};
   }
   // The same kernel running a frame with the tilt start on or off.
   constexpr CycleModel with_tilt(bool on) const {
@@ -73,7 +87,15 @@ struct CycleModel {
     return samples() + 2 * (n - 1) + 2 * log2n + 3 + mul_latency + 2 * twiddle_stages * mul_latency +
            tail_latency;
   }
-  constexpr std::int64_t iteration() const { return 2 * (planes + 1) * pass(); }
+  constexpr std::int64_t fill() const { return pass() - samples(); }
+  constexpr std::int64_t gap() const {
+    if (!overlap) return fill();
+    const std::int64_t corner = fill() - 2 * (n - 1) + 2 * (lanes - 1);  // what the corner turn needs
+    return corner > n / 2 ? corner : n / 2;                              // and the longest delay line
+  }
+  // A pass's clocks in a frame: from its first read to the next pass's.
+  constexpr std::int64_t pass_in_frame() const { return samples() + gap(); }
+  constexpr std::int64_t iteration() const { return 2 * (planes + 1) * pass_in_frame(); }
   constexpr std::int64_t load() const {
     return planes * samples() + sqrt_latency + mean_latency + a0_latency + a0_gain_latency +
            (tilt ? 2 * planes * tilt_step : 0);
@@ -81,7 +103,8 @@ struct CycleModel {
   constexpr std::int64_t first_pass_extra() const { return tilt ? tilt_latency : 0; }
   constexpr std::int64_t unload() const { return samples() + unload_latency; }
   constexpr std::int64_t frame(int iterations) const {
-    return load() + iterations * iteration() + (iterations > 0 ? first_pass_extra() : 0) + unload();
+    return load() + iterations * iteration() + (iterations > 0 ? first_pass_extra() + fill() - gap() : 0) +
+           unload();
   }
   constexpr std::int64_t latency(int iterations) const { return frame(iterations) - planes * samples(); }
   constexpr double bound() const { return 2.0 * (planes + 1) * double(n) * n / lanes; }

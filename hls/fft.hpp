@@ -23,9 +23,9 @@
 //       DIF: emit Q(u + v),            store Q((u - v) w),  w = W_N^(j 2^s)
 //       DIT: t = v w,  emit Q(u + t),  store Q(u - t),      w = conj W_N^(j 2^(nu-1-s))
 //   with j = p - L and W_N^k = exp(-2 pi i k / N) from the twiddle table
-//   (k < N/2). Latency L samples: the first L outputs of a pass are not
-//   valid and are dropped, and L zero tokens at the end of a pass flush the
-//   line (hls/pass.hpp). Sums and products are exact (fixedpoint/complex.hpp:
+//   (k < N/2). Latency L samples: the first L outputs of a pass are junk,
+//   and at least L zero junk tokens after a pass's last flush the line
+//   (hls/pass.hpp). Sums and products are exact (fixedpoint/complex.hpp:
 //   full-precision formats); Q is the ONE rounding of the stage: convergent
 //   rounding into the stage's output type, saturating, counted.
 //
@@ -50,6 +50,7 @@
 #include "fixedpoint/pragma.hpp"
 #include "fixedpoint/types.hpp"
 #include "hls/params.hpp"
+#include "hls/token.hpp"
 
 namespace nlcwfs { namespace hls {
 
@@ -61,6 +62,18 @@ using CoefC = fx::complex<typename P::Coef>;
 // First half: store x, emit what the line held. Second half: the stage's
 // butterfly, Stage::butterfly(u, v, j, twiddle, y, stored, sat), emits y and
 // leaves `stored` in the line. Only the butterfly tells DIF from DIT.
+//
+// Tagged tokens (hls/token.hpp): the stage is a pure delay of L tokens, so
+// the tag of an output is the tag of the input L tokens earlier, kept beside
+// the word in the delay line. A token tagged `first` restarts the group
+// count: a pass's lines start a group wherever the pass before ended, which
+// lets the next pass follow after a gap that is not a multiple of the line
+// (docs/architecture.md, "Overlapped passes"). The first L outputs after a
+// restart are junk, emitted as zero: the line may still hold words of the
+// pass before that were already emitted, and a junk word must be zero so
+// that it can never saturate downstream. The pass before must have left
+// the line by then: at least L tokens between its last and the next pass's
+// first.
 template <class P, class Stage, class InC, class OutC, int Len>
 class SdfStage {
  public:
@@ -77,27 +90,48 @@ class SdfStage {
     seen_ = 0;
   }
 
-  // Consume one sample; returns true when `y` is a valid output.
-  bool process(const In& x, const CoefC<P>* twiddle, Out& y, SaturationCounter* sat) {
+  // Consume one tagged token, emit one: `ty` is the output's tag (junk, not
+  // real, for the first L outputs after a restart).
+  void process(const In& x, const Tag& t, const CoefC<P>* twiddle, Out& y, Tag& ty, SaturationCounter* sat) {
     NLCWFS_HLS_INLINE
-    bool valid = true;
+    if (t.first) reset();
     if (pos_ < L) {
-      y = dly_d_[pos_];
+      if (seen_ >= L) {
+        y = dly_d_[pos_];
+        ty = tag_d_[pos_];
+      } else {
+        y = Out();
+        ty = Tag();
+      }
       dly_u_[pos_] = x;
-      valid = seen_ >= L;
+      tag_u_[pos_] = t;
     } else {
       const int j = pos_ - L;
       const In u = dly_u_[j];
       Stage::butterfly(u, x, j, twiddle, y, dly_d_[j], sat);
+      ty = tag_u_[j];
+      tag_d_[j] = t;
     }
     pos_ = (pos_ + 1) & (2 * L - 1);
     if (seen_ < L) ++seen_;
-    return valid;
+  }
+
+  // Untagged use (one line or one pass from reset, tests and host tools):
+  // consume one sample; returns true when `y` is a valid output.
+  bool process(const In& x, const CoefC<P>* twiddle, Out& y, SaturationCounter* sat) {
+    NLCWFS_HLS_INLINE
+    Tag t;
+    t.real = true;
+    Tag ty;
+    process(x, t, twiddle, y, ty, sat);
+    return ty.real;
   }
 
  private:
   In dly_u_[L];
   Out dly_d_[L];
+  Tag tag_u_[L];
+  Tag tag_d_[L];
   int pos_ = 0;
   int seen_ = 0;
 };

@@ -1,11 +1,13 @@
 // Every parameter of the fixed-point GS kernel, in one place.
 //
-//   Params<N, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, Lanes>
+//   Params<N, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, Lanes, OverlapPasses>
 //       compile time: sizes of every array, word widths, the FFT scaling
 //       schedule, CORDIC depth, the pipeline depth of every unit, whether
 //       the GS variant units are built, the number of parallel lanes L
 //       (timing only, never values: hls/pass.hpp, hls/banks.hpp;
-//       P::WithLanes<L> is any instance with L lanes). Bad values fail a
+//       P::WithLanes<L> is any instance with L lanes), and whether a pass
+//       starts before the one before has drained (timing only too:
+//       P::WithOverlap<true>, hls/pass.hpp). Bad values fail a
 //       static_assert that names the parameter and the allowed range. Named instances
 //       (DefaultParams<N>, WordSweepParams<N, B>, CordicSweepParams<N, I>,
 //       VariantParams<N>, TopParams) are at the end of the struct.
@@ -91,7 +93,7 @@ constexpr int kInvGain2Frac = 18;
 constexpr std::uint32_t kAllStages = 0xffffffffu;
 
 template <int N_, int DataBits = 18, int CoefBits = 18, int CordicIters = 16, std::uint32_t FwdGrow = kAllStages,
-          std::uint32_t InvGrow = 0, bool VariantUnits = false, int Lanes = 1>
+          std::uint32_t InvGrow = 0, bool VariantUnits = false, int Lanes = 1, bool OverlapPasses = false>
 struct Params {
   static_assert(is_pow2(N_) && N_ >= 32 && N_ <= 512, "Params: N must be a power of two from 32 to 512");
   static_assert(DataBits >= 8 && DataBits <= 28, "Params: DataBits must be 8..28 (products stay in 64 bits)");
@@ -124,7 +126,14 @@ struct Params {
   // (docs/architecture.md, "Lanes"); the load and unload move L words a clock.
   static constexpr int kLanes = Lanes;
   template <int L>
-  using WithLanes = Params<N_, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, L>;
+  using WithLanes = Params<N_, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, L, OverlapPasses>;
+  // Overlapped passes (hls/pass.hpp, docs/architecture.md section 8): the
+  // next pass starts as soon as every pixel it reads has been written,
+  // instead of after the last write of the pass before. The C model only:
+  // the RTL (rtl/) runs the passes back to back, kOverlapPasses false.
+  static constexpr bool kOverlapPasses = OverlapPasses;
+  template <bool O>
+  using WithOverlap = Params<N_, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, Lanes, O>;
 
   static constexpr std::uint32_t kFwdGrow =
       FwdGrow == kAllStages ? ((1u << kLog2N) - 1u) : (FwdGrow & ((1u << kLog2N) - 1u));

@@ -37,6 +37,9 @@
 //           The first row pass of the frame reads a0 on the pupil (flat
 //           phase) instead of the buffer; with tilt_start a0 e^{i tilt}
 //           through the rotator, kTiltLatency clocks more in that pass.
+//           Each pass is given the one after it; with Params::
+//           kOverlapPasses the engine begins it before this one has drained
+//           (hls/pass.hpp), and drops it when the frame stops.
 //   unload: the last loop's pupil angles (16-bit turns, 0 outside the pupil),
 //           row-major, L per clock after one read clock, TLAST on the last.
 // Memories: L banks each (hls/banks.hpp); the lanes change the clocks, never
@@ -241,6 +244,20 @@ NLCWFS_HLS_LOOP(a0_gain_loop)
   return nlcwfs::quantise<typename P::Amp>(acc, &sat);
 }
 
+// Pass j = 0 .. 2P + 1 of loop `it`: a row pass then a column pass per
+// transfer step j / 2; the column pass replaces plane j / 2's amplitude,
+// or at step P applies the pupil support; the frame's first pass reads a0.
+inline PassSpec pass_spec(int it, int j, int planes) {
+  PassSpec s;
+  s.columns = (j & 1) != 0;
+  s.step = j >> 1;
+  const bool back = s.step == planes;
+  s.mode = !s.columns ? TailMode::plain : back ? TailMode::support : TailMode::replace;
+  s.plane = s.columns && !back ? s.step : 0;
+  s.from_init = it == 0 && j == 0;
+  return s;
+}
+
 // L phase words a clock, row-major: L consecutive columns of one row, L
 // distinct banks (hls/banks.hpp).
 template <class P, class OutStream, class Probe>
@@ -305,29 +322,30 @@ std::uint64_t reconstruct(InStream& intensity, OutStream& phase_out, MetricOut& 
     in.tilt_slope = tilt_slope<P>(tilt_sums, cfg, probe);
   }
   std::uint64_t m1 = 0, m2 = 0;  // the metrics of the last two loops, for the escape relaxation
+  const int passes = 2 * (cfg.planes + 1);
 NLCWFS_HLS_LOOP(frame_loop)
   for (int it = 0; it < cfg.max_iter; ++it) {
     NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 1 max = 20)
     // The escape relaxation (KernelConfig::relax_escape): loop it >= 2 runs at
     // the escape word when the last metric failed to fall by 2^-escape_shift.
     in.relax = cfg.relax_escape != 0 && it >= 2 && m1 > (m2 >> cfg.escape_shift) ? cfg.relax_escape : cfg.relax;
-  NLCWFS_HLS_LOOP(plane_loop)
-    for (int k = 0; k <= cfg.planes; ++k) {
-      NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 5 max = 5)
-      const bool back = k == cfg.planes;
-      in.transfer = t.transfer[k];
-      PassSpec rows;
-      rows.columns = false;
-      rows.step = k;
-      rows.from_init = it == 0 && k == 0;
-      PassSpec cols;
-      cols.columns = true;
-      cols.step = k;
-      cols.mode = back ? TailMode::support : TailMode::replace;
-      cols.plane = back ? 0 : k;
+  NLCWFS_HLS_LOOP(passes_loop)
+    for (int j = 0; j < passes; ++j) {
+      NLCWFS_HLS_PRAGMA(HLS LOOP_TRIPCOUNT min = 10 max = 10)
+      const bool back = j == passes - 1;
+      const PassSpec cur = detail::pass_spec(it, j, cfg.planes);
+      in.transfer = t.transfer[cur.step];
+      // The pass after this one, which the engine may begin before this one
+      // ends (Params::kOverlapPasses): the next of this loop, or the next
+      // loop's first, dropped if the frame stops here. That row pass runs
+      // in plain mode, so the relaxation word chosen at this loop's end is
+      // not one it needs.
+      const PassSpec nx = detail::pass_spec(back ? it + 1 : it, back ? 0 : j + 1, cfg.planes);
+      PassInputs<P> nx_in = in;
+      nx_in.transfer = t.transfer[nx.step];
+      const bool has_next = !back || it + 1 < cfg.max_iter;
       std::uint64_t metric = 0;
-      probe.pass(engine.run(rows, in, mem, sat, metric));
-      probe.pass(engine.run(cols, in, mem, sat, metric));
+      probe.pass(engine.run(cur, in, mem, sat, metric, has_next ? &nx : nullptr, has_next ? &nx_in : nullptr));
       if (back) {
         m2 = m1;
         m1 = metric;
@@ -338,6 +356,7 @@ NLCWFS_HLS_LOOP(frame_loop)
     }
     if (st.converged) break;
   }
+  engine.abort();  // the pass begun after the last one, if the frame stopped early
 
   detail::unload_phase<P>(phase_out, mem, probe);
   st.saturations = sat.count();

@@ -1,7 +1,9 @@
 // The forward and inverse transforms of a pass as chains of SDF stages
 // (hls/fft.hpp), each stage followed by its extra pipeline depth
 // (SdfStage::kExtraLatency: the twiddle multiplier's, 0 for trivial stages)
-// and by a Link, the register the next process reads one clock later.
+// and by a Link, the register the next process reads one clock later. Every
+// word carries its tag (hls/token.hpp); a stage takes a token every clock it
+// is given one and puts one out, junk included.
 //
 //   DifChain<P, 0>  forward DIF, stages 0 .. log2 N - 1; in: Data, out: Spectrum
 //   DitChain<P, 0>  inverse DIT, stages 0 .. log2 N - 1; in: Spectrum, out: InvOut
@@ -23,6 +25,7 @@
 #include "hls/latency_line.hpp"
 #include "hls/params.hpp"
 #include "hls/stream.hpp"
+#include "hls/token.hpp"
 
 namespace nlcwfs {
 namespace hls {
@@ -34,26 +37,32 @@ struct SdfChain {
   using Next = SdfChain<P, Stage, S + 1>;
   using Out = typename Next::Out;
 
-  Link<In> in;
+  Link<Tagged<In>> in;
   St stage;
-  LatencyLine<typename St::Out, St::kExtraLatency> line;
+  LatencyLine<Tagged<typename St::Out>, St::kExtraLatency> line;
   Next next;
 
-  void step(const CoefC<P>* twiddle, SaturationCounter& sat) {
+  // A stage's saturation events go to the slot of the token it takes.
+  void step(const CoefC<P>* twiddle, const SlotCounters& sat) {
     NLCWFS_HLS_INLINE
     next.step(twiddle, sat);  // downstream first: it takes what this stage put last clock
-    typename St::Out y;
+    Tagged<typename St::Out> y;
     bool v = false;
-    if (in.valid()) v = stage.process(in.take(), twiddle, y, &sat);
-    typename St::Out o;
+    if (in.valid()) {
+      const Tagged<In> x = in.take();
+      stage.process(x.v, x.tag, twiddle, y.v, y.tag, &sat.of(x.tag));
+      v = true;
+    }
+    Tagged<typename St::Out> o;
     if (line.shift(v, y, o)) next.in.put(o);
   }
   void reset() {
+    in.clear();
     stage.reset();
     line.reset();
     next.reset();
   }
-  Link<Out>& out() { return next.out(); }
+  Link<Tagged<Out>>& out() { return next.out(); }
   // Clocks from taking a word from `in` to putting it into out(), stage by stage.
   static constexpr int latency() { return 1 + St::kExtraLatency + Next::latency(); }
 };
@@ -62,10 +71,10 @@ struct SdfChain {
 template <class P, template <class, int> class Stage, int S>
 struct SdfChain<P, Stage, S, true> {
   using Out = typename Stage<P, S - 1>::Out;
-  Link<Out> in;
-  void step(const CoefC<P>*, SaturationCounter&) {}
-  void reset() {}
-  Link<Out>& out() { return in; }
+  Link<Tagged<Out>> in;
+  void step(const CoefC<P>*, const SlotCounters&) {}
+  void reset() { in.clear(); }
+  Link<Tagged<Out>>& out() { return in; }
   static constexpr int latency() { return 0; }
 };
 

@@ -55,18 +55,24 @@ void expect_model_clocks(const KernelResult& r, int iters) {
   EXPECT_EQ(r.cycles.total(), m.frame(iters)) << "L = " << P::kLanes;
 }
 
+// Every output bit of two frames the same: status word, saturation count,
+// phase words, metrics and the final frame buffer.
+inline void expect_same_bits(const KernelResult& a, const KernelResult& b, int lanes) {
+  EXPECT_EQ(a.status.pack(), b.status.pack()) << "L = " << lanes;
+  EXPECT_EQ(a.status.saturations, b.status.saturations) << "L = " << lanes;
+  EXPECT_EQ(a.phase, b.phase) << "L = " << lanes;
+  EXPECT_EQ(a.metrics, b.metrics) << "L = " << lanes;
+  EXPECT_EQ(a.field_re, b.field_re) << "L = " << lanes;
+  EXPECT_EQ(a.field_im, b.field_im) << "L = " << lanes;
+}
+
 // L lanes against one lane: every output bit the same, clocks as modelled.
 template <class P1, int L>
 void expect_lanes_match_one_lane(const KernelResult& one, double d_r0, std::uint64_t seed, int iters,
                                  bool variants_on, double gain_scale = 1.0) {
   using PL = typename P1::template WithLanes<L>;
   const KernelResult r = run_lanes_case<PL>(d_r0, seed, iters, variants_on, gain_scale);
-  EXPECT_EQ(r.status.pack(), one.status.pack()) << "L = " << L;
-  EXPECT_EQ(r.status.saturations, one.status.saturations) << "L = " << L;
-  EXPECT_EQ(r.phase, one.phase) << "L = " << L;
-  EXPECT_EQ(r.metrics, one.metrics) << "L = " << L;
-  EXPECT_EQ(r.field_re, one.field_re) << "L = " << L;
-  EXPECT_EQ(r.field_im, one.field_im) << "L = " << L;
+  expect_same_bits(r, one, L);
   expect_model_clocks<PL>(r, iters);
   std::printf("N %d L %2d variants %d: frame %lld clocks (one lane %lld), saturations %u\n", P1::N, L,
               int(variants_on), static_cast<long long>(r.cycles.total()),
