@@ -9,9 +9,10 @@
 // A third table is the case for the 1.03 target (docs/architecture.md,
 // section 8): from the cycle model's S = N^2 / L and d = pass - S, what a
 // loop would be with one barrier a plane (the row/column order alternated)
-// and with two frames interleaved in the engine; a fourth, the passes
-// overlapped (the next pass starts once what it reads is written). These
-// schedules are derived from the model's figures, not built.
+// and with two frames interleaved in the engine (derived, not built). The
+// fourth and fifth are the passes overlapped (the next pass starts once
+// what it reads is written), built in the C model (Params::kOverlapPasses),
+// for both kernels.
 //   bench_hls_lanes [loops_plain_default loops_plain_paper loops_variant_default loops_variant_paper]
 #include <cstdint>
 #include <cstdio>
@@ -40,6 +41,10 @@ void each_lane(F f) {
   f(typename Base::template WithLanes<16>{});
 }
 
+// The latency of a frame less its loops: load tail, unload, the tilt's
+// first-pass clocks and the last pass's drain (hls/cycles.hpp frame()).
+double fixed_latency(const CycleModel& m) { return double(m.latency(1) - m.iteration()); }
+
 // The largest loop cap (max_iter) at which a frame that runs to the cap
 // still ends within `seconds` of its last input word: the cap that makes
 // the latency a guarantee rather than a mean. `fixed` is the latency at 0
@@ -57,12 +62,11 @@ void print_lane(const Row (&rows)[3], bool tilt) {
   std::printf("| %d | %lld | %lld | %.0f | %.4f |", P::kLanes, static_cast<long long>(m.pass()),
               static_cast<long long>(m.iteration()), m.bound(), m.ratio_to_bound());
   for (const Row& r : rows) {
-    const double latency = double(m.latency(0) + m.first_pass_extra()) + r.loops * double(m.iteration());
-    const double frame = double(m.frame(0) + m.first_pass_extra()) + r.loops * double(m.iteration());
+    const double latency = fixed_latency(m) + r.loops * double(m.iteration());
+    const double frame = latency + double(m.planes * m.samples());
     std::printf(" %.3f | %.0f |", 1e6 * latency / CycleModel::kClockHz, CycleModel::kClockHz / frame);
   }
-  std::printf(" %lld |\n", static_cast<long long>(loops_within(double(m.latency(0) + m.first_pass_extra()),
-                                                               double(m.iteration()), 1e-3)));
+  std::printf(" %lld |\n", static_cast<long long>(loops_within(fixed_latency(m), double(m.iteration()), 1e-3)));
 }
 
 template <class Base>
@@ -115,51 +119,37 @@ void target_table(double loops) {
   each_lane<Base>([&](auto p) { print_target<decltype(p)>(loops); });
 }
 
-// Passes overlapped (docs/architecture.md, section 8): the next pass starts
-// reading G clocks after this one's last read instead of d, as soon as every
-// word it reads has been written. The pipeline then never drains: the next
-// pass's tokens (G junk tokens, then its reads) push this pass's last lines
-// out of the SDF delay lines, so the read-to-write delay stays d. Lane l of
-// the column pass reads row r of column c (c = hL + l) at T + hN + r; the row
-// pass wrote it at gN + c + d (r = gL + l'); the tightest pair is the last
-// row group (g = N/L - 1, l' = 0) and the first columns (h = 0, l = L - 1):
-//   G = d - 2 N + 2 L.
-// The values are the built schedule's (only the start clocks move). Two ways
-// to keep each SDF stage's group boundaries on the line boundaries: restart
-// the stage counters at the next pass's first token (safe when G >= N/2, the
-// longest delay line, so the last line has left it) or make G a multiple of
-// N (no new control). The stop decision at a loop's end is known at S + d,
-// before the next pass's first write at S + G + d, so no loop barrier is
-// needed either; the frame's last pass still drains (d - G more clocks).
+// Passes overlapped (Params::kOverlapPasses, built in the C model: hls/
+// pass.hpp; docs/architecture.md section 8): the next pass starts reading
+// G = max(d - 2 (N - 1) + 2 (L - 1), N / 2) tokens after this one's last
+// pixel instead of d, as soon as every word it reads has been written. The
+// figures are the cycle model's with the gap (hls/cycles.hpp), which
+// tests/hls/test_hls_overlap_frames.cpp asserts equal to the clocks the C
+// model counts, with the same bits as back to back. The RTL does not have
+// it yet.
 template <class P>
-void print_overlap(double loops) {
-  const CycleModel m = CycleModel::of<P>(4);
-  const std::int64_t s = m.samples(), d = m.pass() - s, n = m.n, lanes = m.lanes;
-  const std::int64_t passes = 2 * (m.planes + 1);
-  std::int64_t gap = d - 2 * n + 2 * lanes;
-  if (gap < n / 2) gap = n / 2;  // the restart needs the longest delay line empty
-  const std::int64_t aligned = ((gap + n - 1) / n) * n;
-  const double loop = double(passes * (s + gap));
-  const double latency = double(m.latency(0)) + (d - gap) + loops * loop;
-  const double cap = double(m.latency(0)) + (d - gap) + 20.0 * loop;
-  const double frame = double(m.frame(0)) + (d - gap) + loops * loop;
-  std::printf("| %d | %lld | %lld | %lld | %.1f | %.4f | %lld | %.4f | %.0f | %.1f | %.1f | %.0f | %lld |\n", P::kLanes,
-              static_cast<long long>(s), static_cast<long long>(d), static_cast<long long>(gap), 0.03 * double(s),
-              double(s + gap) / double(s), static_cast<long long>(aligned), double(s + aligned) / double(s), loop,
-              1e6 * latency / CycleModel::kClockHz, 1e6 * cap / CycleModel::kClockHz, CycleModel::kClockHz / frame,
-              static_cast<long long>(loops_within(double(m.latency(0) + d - gap), loop, 1e-3)));
+void print_overlap(const Row (&rows)[3], bool tilt) {
+  const CycleModel m = CycleModel::of<typename P::template WithOverlap<true>>(4).with_tilt(tilt);
+  const CycleModel built = CycleModel::of<P>(4).with_tilt(tilt);
+  const double fixed = fixed_latency(m);
+  std::printf("| %d | %lld | %lld | %lld | %.1f | %.4f | %.4f | %lld |", P::kLanes, static_cast<long long>(m.samples()),
+              static_cast<long long>(m.fill()), static_cast<long long>(m.gap()), 0.03 * double(m.samples()),
+              m.ratio_to_bound(), built.ratio_to_bound(), static_cast<long long>(m.iteration()));
+  for (const Row& r : rows) {
+    const double latency = fixed + r.loops * double(m.iteration());
+    const double frame = latency + double(m.planes * m.samples());
+    std::printf(" %.1f | %.0f |", 1e6 * latency / CycleModel::kClockHz, CycleModel::kClockHz / frame);
+  }
+  std::printf(" %lld |\n", static_cast<long long>(loops_within(fixed, double(m.iteration()), 1e-3)));
 }
 
 template <class Base>
-void overlap_table(double loops) {
-  std::printf("\nPasses overlapped (DefaultParams<128>, P 4; derived from the model's S and d, not built): "
-              "latency at %.2f loops and at 20\n\n",
-              loops);
-  std::printf("| L | S | d | G = d - 2N + 2L | G allowed for 1.03 | ratio, restarted stages | G, a multiple of N | "
-              "ratio, aligned | loop clocks | latency (us) | latency at 20 loops (us) | frames/s | "
-              "loop cap within 1 ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  each_lane<Base>([&](auto p) { print_overlap<decltype(p)>(loops); });
+void overlap_table(const char* title, const Row (&rows)[3], bool tilt) {
+  std::printf("\n%s passes overlapped (the C model's schedule with Params::kOverlapPasses)\n\n", title);
+  std::printf("| L | S | d | G | G allowed for 1.03 | ratio overlapped | ratio back to back | loop clocks |");
+  for (const Row& r : rows) std::printf(" latency %s (us) | frames/s %s |", r.name, r.name);
+  std::printf(" loop cap within 1 ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  each_lane<Base>([&](auto p) { print_overlap<decltype(p)>(rows, tilt); });
 }
 
 double arg(int argc, char** argv, int i, double fallback) {
@@ -198,6 +188,8 @@ int main(int argc, char** argv) {
   table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method (3210, pupamp, relax 1.2, escape, tilt start), tol 6 nm:",
                                          variant, true);
   target_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
-  overlap_table<nlcwfs::hls::DefaultParams<128>>(plain[0].loops);
+  overlap_table<nlcwfs::hls::DefaultParams<128>>("Plain kernel (DefaultParams<128>),", plain, false);
+  overlap_table<nlcwfs::hls::VariantParams<128>>("With the GS variant units (VariantParams<128>), the default method,",
+                                                 variant, true);
   return 0;
 }
