@@ -66,14 +66,26 @@
 // Delay line (twiddle stages): L words, read every clock at the position
 // of the NEXT valid sample (pos_d) so that the synchronous read (BRAM or
 // LUTRAM) has its word ready when the sample arrives; the write of the
-// current sample goes to pos_q. The two never collide: with a valid sample
-// pos_d = pos_q + 1 (mod L, L >= 2), without one nothing is written. The
+// current sample goes to its position pos_x. The two never collide: with a
+// valid sample pos_d = pos_x + 1 (mod L, L >= 2), without one nothing is
+// written. The
 // twiddle ROM is read the same way. The contents are not cleared by clear_i
 // (the C model does not clear them either; the first L outputs are dropped).
 //
 // clear_i: one-cycle pulse at the start of a pass with nothing in flight;
 // valid_i must be low in that cycle (asserted). It resets the position and
 // the "seen L samples" flag (SdfStage::reset()).
+//
+// Tokens (docs/architecture.md, "Overlapped passes"; the C model's tagged
+// SdfStage::process): a valid input with first_i restarts the group count
+// as the C model's `first` tag does (the token itself is position 0), so the
+// next pass may follow the one before after any gap of at least L tokens,
+// with no clear_i. With Tokens = 1 the stage is a pure delay of tokens: every
+// valid input gives a valid output, and the first L outputs after a restart
+// (junk: the line may still hold words of the pass before) are zero and
+// count no saturation. With Tokens = 0 they are not valid, as after clear_i.
+// first_o marks the pass's first real output (its first second-half sum,
+// the C model's first-tagged output) in either mode.
 //
 // sat_cnt_o: events of this cycle's output register: at most 2 in a twiddle
 // stage (one complex rounding per output), at most 4 in a trivial stage (the
@@ -85,15 +97,18 @@ module nlcwfs_sdf_dif #(
   parameter int unsigned CoefW       = 18,
   parameter bit          Grow        = 1'b1,
   parameter int unsigned MulLatency  = 3,
+  parameter bit          Tokens      = 1'b0,
   parameter              TwiddleFile = ""
 ) (
   input  logic             clk_i,
   input  logic             rst_ni,
   input  logic             clear_i,
   input  logic             valid_i,
+  input  logic             first_i,
   input  logic [DataW-1:0] x_re_i,
   input  logic [DataW-1:0] x_im_i,
   output logic             valid_o,
+  output logic             first_o,
   output logic [DataW-1:0] y_re_o,
   output logic [DataW-1:0] y_im_o,
   output logic [2:0]       sat_cnt_o
@@ -122,10 +137,27 @@ module nlcwfs_sdf_dif #(
 `endif
 
   // ---- position and "seen L" (SdfStage::pos_, seen_ >= L) ----
-  logic [PosW-1:0] pos_q, pos_d;
-  logic            primed_q, primed_d;  // seen_ >= L: a second-half sample has been processed
-  logic            second;              // pos_q >= L
-  assign second = pos_q[PosW-1];
+  // A first token is processed at position 0 with nothing seen (the C
+  // model resets before it processes the token).
+  logic [PosW-1:0] pos_q, pos_d, pos_x;
+  logic            primed_q, primed_d, primed_x;  // seen_ >= L: a second-half sample has been processed
+  logic            restart, second;               // second: pos_x >= L
+  logic            junk, first_in;
+  assign restart  = valid_i & first_i;
+  assign pos_x    = restart ? '0 : pos_q;
+  assign primed_x = restart ? 1'b0 : primed_q;
+  assign second   = pos_x[PosW-1];
+  assign junk     = ~(second | primed_x);      // a first-half output before L were seen
+  // first_o: the output of the first second-half sample after a restart,
+  // whose tag is the first token's (not any output after clear_i: junk may
+  // reach a stage before the first token does).
+  logic pend_q;
+  assign first_in = valid_i & second & (restart | pend_q);
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) pend_q <= 1'b0;
+    else if (clear_i) pend_q <= 1'b0;
+    else if (valid_i) pend_q <= (restart | pend_q) & ~second;
+  end
 
   always_comb begin
     pos_d    = pos_q;
@@ -134,8 +166,8 @@ module nlcwfs_sdf_dif #(
       pos_d    = '0;
       primed_d = 1'b0;
     end else if (valid_i) begin
-      pos_d    = pos_q + PosW'(1);
-      primed_d = primed_q | second;
+      pos_d    = pos_x + PosW'(1);
+      primed_d = primed_x | second;
     end
   end
 
@@ -175,7 +207,7 @@ module nlcwfs_sdf_dif #(
     assign wr_data = second ? {$unsigned(dif_re), $unsigned(dif_im)} : {$unsigned(xr), $unsigned(xi)};
 
     always_ff @(posedge clk_i) begin
-      if (valid_i) line_q[pos_q[LogL-1:0]] <= wr_data;
+      if (valid_i) line_q[pos_x[LogL-1:0]] <= wr_data;
       rd_q <= line_q[pos_d[LogL-1:0]];
     end
 
@@ -196,15 +228,24 @@ module nlcwfs_sdf_dif #(
       .im_o (tw_im)
     );
 
-    // Multiplier operand: first half the stored difference, second half u + v.
+    // Multiplier operand: first half the stored difference, second half u + v;
+    // a junk token's is zero, so its product is zero and never saturates.
     logic [LW-1:0] a_re, a_im;
-    assign a_re = second ? $unsigned(sum_re) : $unsigned(rd_re);
-    assign a_im = second ? $unsigned(sum_im) : $unsigned(rd_im);
+    assign a_re = junk ? '0 : second ? $unsigned(sum_re) : $unsigned(rd_re);
+    assign a_im = junk ? '0 : second ? $unsigned(sum_im) : $unsigned(rd_im);
 
-    // Output valid (second half always, first half once L samples were
-    // seen) travels with the product.
+    // Output valid (every token with Tokens; else second half always, first
+    // half once L samples were seen) travels with the product, and so does
+    // first_o.
     logic v_in, v_mul;
-    assign v_in = valid_i & (second | primed_q);
+    assign v_in = valid_i & (Tokens | ~junk);
+    logic [MulLatency-1:0] first_pipe;
+    nlcwfs_valid_pipe #(.Depth(MulLatency)) u_first_pipe (
+      .clk_i  (clk_i),
+      .rst_ni (rst_ni),
+      .valid_i(first_in),
+      .valid_o(first_pipe)
+    );
 
     logic [ProdW-1:0] p_re, p_im;
     nlcwfs_cmul3 #(
@@ -237,11 +278,13 @@ module nlcwfs_sdf_dif #(
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
         valid_o   <= 1'b0;
+        first_o   <= 1'b0;
         y_re_o    <= '0;
         y_im_o    <= '0;
         sat_cnt_o <= '0;
       end else begin
         valid_o   <= v_mul;
+        first_o   <= first_pipe[MulLatency-1];
         y_re_o    <= q_re;
         y_im_o    <= q_im;
         sat_cnt_o <= v_mul ? 3'({1'b0, s_re} + {1'b0, s_im}) : 3'd0;
@@ -257,10 +300,10 @@ module nlcwfs_sdf_dif #(
     logic [2*W-1:0] st_word;  // Q(d w), the word stored in the second half
     logic           j1;       // L = 2 and j = 1: w = -i
     if (L == 2) begin : g_l2
-      assign rd = line_q[pos_q[0]];
-      assign j1 = pos_q[0];
+      assign rd = line_q[pos_x[0]];
+      assign j1 = pos_x[0];
       always_ff @(posedge clk_i) begin
-        if (valid_i) line_q[pos_q[0]] <= second ? st_word : {x_re_i, x_im_i};
+        if (valid_i) line_q[pos_x[0]] <= second ? st_word : {x_re_i, x_im_i};
       end
     end else begin : g_l1
       assign rd = line_q[0];
@@ -317,13 +360,15 @@ module nlcwfs_sdf_dif #(
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
         valid_o   <= 1'b0;
+        first_o   <= 1'b0;
         y_re_o    <= '0;
         y_im_o    <= '0;
         sat_cnt_o <= '0;
       end else begin
-        valid_o   <= valid_i & (second | primed_q);
-        y_re_o    <= second ? y_re : rd[2*W-1:W];
-        y_im_o    <= second ? y_im : rd[W-1:0];
+        valid_o   <= valid_i & (Tokens | ~junk);
+        first_o   <= first_in;
+        y_re_o    <= second ? y_re : junk ? '0 : rd[2*W-1:W];
+        y_im_o    <= second ? y_im : junk ? '0 : rd[W-1:0];
         sat_cnt_o <= (valid_i & second) ? sat_now : 3'd0;
       end
     end

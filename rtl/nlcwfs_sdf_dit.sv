@@ -57,6 +57,11 @@
 // valid_i must be low in that cycle (asserted). Resets the positions and the
 // "seen L samples" flag (SdfStage::reset()).
 //
+// Tokens, first_i, first_o: as in nlcwfs_sdf_dif (a valid first_i token
+// restarts the group count at position 0; with Tokens = 1 every valid input
+// gives a valid output and the L junk outputs after a restart are zero). In
+// a twiddle stage the restart travels with the position to the butterfly.
+//
 // sat_cnt_o: events of this cycle's output register, at most 4 (the output
 // and the stored word, both rounded in the second half).
 module nlcwfs_sdf_dit #(
@@ -66,15 +71,18 @@ module nlcwfs_sdf_dit #(
   parameter int unsigned CoefW       = 18,
   parameter bit          Grow        = 1'b0,
   parameter int unsigned MulLatency  = 3,
+  parameter bit          Tokens      = 1'b0,
   parameter              TwiddleFile = ""
 ) (
   input  logic             clk_i,
   input  logic             rst_ni,
   input  logic             clear_i,
   input  logic             valid_i,
+  input  logic             first_i,
   input  logic [DataW-1:0] x_re_i,
   input  logic [DataW-1:0] x_im_i,
   output logic             valid_o,
+  output logic             first_o,
   output logic [DataW-1:0] y_re_o,
   output logic [DataW-1:0] y_im_o,
   output logic [2:0]       sat_cnt_o
@@ -102,12 +110,16 @@ module nlcwfs_sdf_dit #(
   end
 `endif
 
-  // Position of the input stream (the C model's pos_), advanced on valid.
-  logic [PosW-1:0] pos_q, pos_d;
+  // Position of the input stream (the C model's pos_), advanced on valid;
+  // a first token is position 0.
+  logic [PosW-1:0] pos_q, pos_d, pos_x;
+  logic            restart;
+  assign restart = valid_i & first_i;
+  assign pos_x   = restart ? '0 : pos_q;
   always_comb begin
     pos_d = pos_q;
     if (clear_i) pos_d = '0;
-    else if (valid_i) pos_d = pos_q + PosW'(1);
+    else if (valid_i) pos_d = pos_x + PosW'(1);
   end
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) pos_q <= '0;
@@ -139,6 +151,13 @@ module nlcwfs_sdf_dit #(
       .im_o (tw_im)
     );
 
+    // The ROM was read for the position after the last sample; a restart
+    // puts this one at position 0 instead, a first-half position, whose
+    // twiddle is exactly 1 (entry 0: 2^(CoefW-2), 0).
+    logic [CoefW-1:0] b_re, b_im;
+    assign b_re = restart ? CoefW'(1) << (CoefW - 2) : tw_re;
+    assign b_im = restart ? '0 : tw_im;
+
     logic          b_valid;
     logic [TW-1:0] t_re, t_im;
     nlcwfs_cmul3 #(
@@ -152,36 +171,49 @@ module nlcwfs_sdf_dit #(
       .valid_i(valid_i),
       .a_re_i (x_re_i),
       .a_im_i (x_im_i),
-      .b_re_i (tw_re),
-      .b_im_i (tw_im),
+      .b_re_i (b_re),
+      .b_im_i (b_im),
       .valid_o(b_valid),
       .p_re_o (t_re),
       .p_im_o (t_im)
     );
 
-    // The position alongside the product (the valid bit is the multiplier's).
-    logic [PosW-1:0] tag_q [MulLatency];
+    // The position and the restart alongside the product (the valid bit is
+    // the multiplier's).
+    logic [PosW:0] tag_q [MulLatency];
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
         for (int unsigned i = 0; i < MulLatency; i++) tag_q[i] <= '0;
       end else begin
-        tag_q[0] <= pos_q;
+        tag_q[0] <= {restart, pos_x};
         for (int unsigned i = 1; i < MulLatency; i++) tag_q[i] <= tag_q[i-1];
       end
     end
 
     // ---- butterfly (the C model's SdfStage + DitStage::butterfly) ----
-    logic            b_second;
+    logic            b_second, b_restart;
     logic [LogL-1:0] b_addr, next_addr;
+    assign b_restart = tag_q[MulLatency-1][PosW];
     assign b_second  = tag_q[MulLatency-1][PosW-1];
     assign b_addr    = tag_q[MulLatency-1][LogL-1:0];
     assign next_addr = tag_q[MulLatency-2][LogL-1:0];  // the sample at the butterfly next cycle
 
-    logic primed_q;  // seen_ >= L
+    logic primed_q, primed_x;  // seen_ >= L (primed_x: for this sample, after a restart)
+    assign primed_x = b_restart ? 1'b0 : primed_q;
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) primed_q <= 1'b0;
       else if (clear_i) primed_q <= 1'b0;
-      else if (b_valid && b_second) primed_q <= 1'b1;
+      else if (b_valid) primed_q <= primed_x | b_second;
+    end
+    logic junk;  // a first-half output before L were seen
+    assign junk = ~(b_second | primed_x);
+    // first_o: the first second-half output after a restart (its tag is the
+    // first token's), not any after clear_i.
+    logic pend_q;
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) pend_q <= 1'b0;
+      else if (clear_i) pend_q <= 1'b0;
+      else if (b_valid) pend_q <= (b_restart | pend_q) & ~b_second;
     end
 
     // First half: v = t / 2^Sh exactly (t = v * 1.0).
@@ -249,13 +281,15 @@ module nlcwfs_sdf_dit #(
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
         valid_o   <= 1'b0;
+        first_o   <= 1'b0;
         y_re_o    <= '0;
         y_im_o    <= '0;
         sat_cnt_o <= '0;
       end else begin
-        valid_o   <= b_valid & (b_second | primed_q);
-        y_re_o    <= b_second ? y_re : rd_q[2*W-1:W];
-        y_im_o    <= b_second ? y_im : rd_q[W-1:0];
+        valid_o   <= b_valid & (Tokens | ~junk);
+        first_o   <= b_valid & b_second & (b_restart | pend_q);
+        y_re_o    <= b_second ? y_re : junk ? '0 : rd_q[2*W-1:W];
+        y_im_o    <= b_second ? y_im : junk ? '0 : rd_q[W-1:0];
         sat_cnt_o <= (b_valid & b_second) ? sat_now : 3'd0;
       end
     end
@@ -263,13 +297,22 @@ module nlcwfs_sdf_dit #(
   end else begin : g_trivial
     // ================================================ trivial stage ====
     logic second;
-    assign second = pos_q[PosW-1];
+    assign second = pos_x[PosW-1];
 
-    logic primed_q;  // seen_ >= L
+    logic primed_q, primed_x;  // seen_ >= L (primed_x: for this sample, after a restart)
+    assign primed_x = restart ? 1'b0 : primed_q;
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) primed_q <= 1'b0;
       else if (clear_i) primed_q <= 1'b0;
-      else if (valid_i && second) primed_q <= 1'b1;
+      else if (valid_i) primed_q <= primed_x | second;
+    end
+    logic junk;  // a first-half output before L were seen
+    assign junk = ~(second | primed_x);
+    logic pend_q;  // first_o, as in the twiddle stage
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) pend_q <= 1'b0;
+      else if (clear_i) pend_q <= 1'b0;
+      else if (valid_i) pend_q <= (restart | pend_q) & ~second;
     end
 
     // Delay line of L <= 2 words: v in the first half, Q(u - t) in the second.
@@ -278,10 +321,10 @@ module nlcwfs_sdf_dit #(
     logic [2*W-1:0] st_word;
     logic           j1;  // L = 2 and j = 1: conj(w) = +i
     if (L == 2) begin : g_l2
-      assign rd = line_q[pos_q[0]];
-      assign j1 = pos_q[0];
+      assign rd = line_q[pos_x[0]];
+      assign j1 = pos_x[0];
       always_ff @(posedge clk_i) begin
-        if (valid_i) line_q[pos_q[0]] <= second ? st_word : {x_re_i, x_im_i};
+        if (valid_i) line_q[pos_x[0]] <= second ? st_word : {x_re_i, x_im_i};
       end
     end else begin : g_l1
       assign rd = line_q[0];
@@ -336,13 +379,15 @@ module nlcwfs_sdf_dit #(
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
         valid_o   <= 1'b0;
+        first_o   <= 1'b0;
         y_re_o    <= '0;
         y_im_o    <= '0;
         sat_cnt_o <= '0;
       end else begin
-        valid_o   <= valid_i & (second | primed_q);
-        y_re_o    <= second ? y_re : rd[2*W-1:W];
-        y_im_o    <= second ? y_im : rd[W-1:0];
+        valid_o   <= valid_i & (Tokens | ~junk);
+        first_o   <= valid_i & second & (restart | pend_q);
+        y_re_o    <= second ? y_re : junk ? '0 : rd[2*W-1:W];
+        y_im_o    <= second ? y_im : junk ? '0 : rd[W-1:0];
         sat_cnt_o <= (valid_i & second) ? sat_now : 3'd0;
       end
     end

@@ -35,6 +35,16 @@
 // input; clear_i: one cycle, nothing in flight, valid_i low (asserted);
 // it resets the bin count.
 // sat_cnt_o: events of this cycle's output, 0 .. 2 (re and im).
+//
+// Tokens = 1 (the overlapped passes, docs/architecture.md, "Overlapped
+// passes"): no clear_i between passes. A valid first_i token is bin 0 of a
+// pass of PassLen real tokens; it latches step_i, which is then the step of
+// the pass the reader is on, for the whole pass; the tokens after the
+// PassLen real ones are junk (zero) until the next first_i. The read-ahead
+// cannot know that the next token restarts, so after a pass's last real
+// token the table is read at {step_i, 0}: the next pass's bin 0 is ready
+// when its first token comes, and a junk token, zero, gives a zero product
+// whatever the factor. first_o comes with the output of the first_i token.
 module nlcwfs_transfer_mul #(
   parameter int unsigned Log2N        = 7,
   parameter int unsigned DataW        = 18,
@@ -42,6 +52,8 @@ module nlcwfs_transfer_mul #(
   parameter int unsigned SpecInt      = 8,
   parameter int unsigned MaxSteps     = 9,
   parameter int unsigned MulLatency   = 3,
+  parameter bit          Tokens       = 1'b0,
+  parameter int unsigned PassLen      = 1 << (2 * Log2N),  // real tokens a pass (Tokens = 1)
   parameter              TransferFile = ""
 ) (
   input  logic                                clk_i,
@@ -49,9 +61,11 @@ module nlcwfs_transfer_mul #(
   input  logic                                clear_i,
   input  logic [$clog2(MaxSteps)-1:0]         step_i,
   input  logic                                valid_i,
+  input  logic                                first_i,
   input  logic [DataW-1:0]                    x_re_i,
   input  logic [DataW-1:0]                    x_im_i,
   output logic                                valid_o,
+  output logic                                first_o,
   output logic [DataW-1:0]                    y_re_o,
   output logic [DataW-1:0]                    y_im_o,
   output logic [1:0]                          sat_cnt_o,
@@ -85,16 +99,55 @@ module nlcwfs_transfer_mul #(
   end
 `endif
 
-  // ---- bin count (mul_count & (N - 1)) ----
-  logic [Log2N-1:0] cnt_q, cnt_d;
-  always_comb begin
-    cnt_d = cnt_q;
-    if (clear_i) cnt_d = '0;
-    else if (valid_i) cnt_d = cnt_q + Log2N'(1);
-  end
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) cnt_q <= '0;
-    else cnt_q <= cnt_d;
+  // ---- the read-ahead address: the next token's {step, bin} ----
+  logic [AddrW-1:0] rd_addr;
+  if (!Tokens) begin : g_clear
+    // bin count (mul_count & (N - 1)) from clear_i
+    logic [Log2N-1:0] cnt_q, cnt_d;
+    always_comb begin
+      cnt_d = cnt_q;
+      if (clear_i) cnt_d = '0;
+      else if (valid_i) cnt_d = cnt_q + Log2N'(1);
+    end
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) cnt_q <= '0;
+      else cnt_q <= cnt_d;
+    end
+    assign rd_addr = {step_i, cnt_d};
+    logic unused_first;
+    assign unused_first = first_i;
+  end else begin : g_tokens
+    // index of the next real token of the pass (mul_j), live while some remain
+    localparam int unsigned KW = $clog2(PassLen + 1);
+    logic [KW-1:0]    k_q, k_x, k_d;
+    logic             live_q, live_x, live_d;
+    logic [StepW-1:0] step_q, step_x;
+    assign k_x    = first_i ? '0 : k_q;
+    assign live_x = first_i | live_q;
+    assign step_x = first_i ? step_i : step_q;
+    always_comb begin
+      k_d    = k_q;
+      live_d = live_q;
+      if (valid_i && live_x) begin
+        k_d    = k_x + KW'(1);
+        live_d = k_x + KW'(1) < KW'(PassLen);
+      end
+    end
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        k_q    <= '0;
+        live_q <= 1'b0;
+        step_q <= '0;
+      end else if (clear_i) begin
+        k_q    <= '0;
+        live_q <= 1'b0;
+      end else begin
+        k_q    <= k_d;
+        live_q <= live_d;
+        if (valid_i && first_i) step_q <= step_i;
+      end
+    end
+    assign rd_addr = live_d ? {valid_i ? step_x : step_q, k_d[Log2N-1:0]} : {step_i, Log2N'(0)};
   end
 
   // ---- table RAM: one write port, one registered read port ----
@@ -110,8 +163,6 @@ module nlcwfs_transfer_mul #(
     assign wr_word = tbl_wdata_i;
   end
 
-  logic [AddrW-1:0] rd_addr;
-  assign rd_addr = {step_i, cnt_d};
   always_ff @(posedge clk_i) begin
     if (tbl_we_i) tbl_q[tbl_addr_i] <= wr_word;
     h_q <= tbl_q[rd_addr];
@@ -132,7 +183,14 @@ module nlcwfs_transfer_mul #(
   end
 `endif
 
-  // ---- multiply, valid alongside, round ----
+  // ---- multiply, valid (and first) alongside, round ----
+  logic [MulLatency-1:0] first_pipe;
+  nlcwfs_valid_pipe #(.Depth(MulLatency)) u_first_pipe (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(valid_i & first_i),
+    .valid_o(first_pipe)
+  );
   logic             v_mul;
   logic [ProdW-1:0] p_re, p_im;
   nlcwfs_cmul3 #(
@@ -162,11 +220,13 @@ module nlcwfs_transfer_mul #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       valid_o   <= 1'b0;
+      first_o   <= 1'b0;
       y_re_o    <= '0;
       y_im_o    <= '0;
       sat_cnt_o <= '0;
     end else begin
       valid_o   <= v_mul;
+      first_o   <= first_pipe[MulLatency-1];
       y_re_o    <= q_re;
       y_im_o    <= q_im;
       sat_cnt_o <= v_mul ? q_sat : 2'd0;

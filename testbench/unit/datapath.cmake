@@ -6,6 +6,7 @@
 #   tb_sdf_stage     single SDF stages at N = 32 (L = 16, 4, 2, 1), growing or not
 #   tb_fft_chain     the forward and inverse chains at N = 32 and 128 (defaults)
 #                    and N = 32 with a saturating growth schedule
+#   tb_sdf_tokens    stages and chains in token mode (overlapped passes) at N = 32
 #   tb_transfer_mul  nlcwfs_cmul3 alone and the transfer multiply
 # The ROMs load the generator's .mem files (nlcwfs_hls_tables) at simulation
 # start; the benches read the same files, and the words of twiddle_words().
@@ -52,11 +53,31 @@ nlcwfs_rtl_model(tb_datapath_models PREFIX Vdit32sat TOP nlcwfs_ifft_dit
                  PARAMS -GLog2N=5 -GInInt=4 -GInvGrow=24 ${_tw32})
 nlcwfs_datapath_bench(tb_fft_chain tb_datapath_models)
 
+# ---- token mode (Tokens = 1, the overlapped passes): stages and chains at
+# N = 32; the DIF stages 2 and 4 keep their LSB (tb_sdf_tokens.cpp: PKeep) ----
+foreach(cfg "s0;0;1" "s2;2;0" "s4;4;0")
+  list(GET cfg 0 tag)
+  list(GET cfg 1 stage)
+  list(GET cfg 2 grow)
+  nlcwfs_rtl_model(tb_datapath_models PREFIX Vdif32t_${tag} TOP nlcwfs_sdf_dif
+                   PARAMS -GLog2N=5 -GStage=${stage} -GGrow=1'b${grow} -GTokens=1'b1 ${_tw32})
+endforeach()
+foreach(stage 1 3 4)
+  nlcwfs_rtl_model(tb_datapath_models PREFIX Vdit32t_s${stage} TOP nlcwfs_sdf_dit
+                   PARAMS -GLog2N=5 -GStage=${stage} -GGrow=1'b0 -GTokens=1'b1 ${_tw32})
+endforeach()
+nlcwfs_rtl_model(tb_datapath_models PREFIX Vdif32t TOP nlcwfs_fft_dif PARAMS -GLog2N=5 -GTokens=1'b1 ${_tw32})
+nlcwfs_rtl_model(tb_datapath_models PREFIX Vdit32t TOP nlcwfs_ifft_dit
+                 PARAMS -GLog2N=5 -GInInt=6 -GTokens=1'b1 ${_tw32})
+nlcwfs_datapath_bench(tb_sdf_tokens tb_datapath_models)
+
 # ---- cmul3 and the transfer multiply ----
 nlcwfs_rtl_model(tb_datapath_models PREFIX Vcmul3 TOP nlcwfs_cmul3 PARAMS -GAW=19 -GBW=18)
 nlcwfs_rtl_model(tb_datapath_models PREFIX Vcmul3c5 TOP nlcwfs_cmul3
                  PARAMS -GAW=18 -GBW=18 -GLatency=5 -GConjB=1'b1)
 nlcwfs_rtl_model(tb_datapath_models PREFIX Vtm32 TOP nlcwfs_transfer_mul PARAMS -GLog2N=5 -GSpecInt=6)
+nlcwfs_rtl_model(tb_datapath_models PREFIX Vtm32t TOP nlcwfs_transfer_mul PARAMS -GLog2N=5 -GSpecInt=6
+                 -GTokens=1'b1 -GPassLen=80)
 nlcwfs_rtl_model(tb_datapath_models PREFIX Vtm32f TOP nlcwfs_transfer_mul PARAMS -GLog2N=5 -GSpecInt=6
                  -GTransferFile=\"${NLCWFS_TB_GEN}/default_dr4_transfer.mem\")
 nlcwfs_rtl_model(tb_datapath_models PREFIX Vtm128f TOP nlcwfs_transfer_mul PARAMS -GLog2N=7 -GSpecInt=8

@@ -243,8 +243,15 @@ void reset(M& m) {
   m.eval();
 }
 
+// A module's first_i (the SDF stages and chains), if it has one.
+template <class M, class = void>
+struct HasFirst : std::false_type {};
+template <class M>
+struct HasFirst<M, std::void_t<decltype(std::declval<M&>().first_i)>> : std::true_type {};
+
 // A Verilated stream module with the chain ports (clk_i, rst_ni, clear_i,
-// valid_i, x_re_i, x_im_i, valid_o, y_re_o, y_im_o, sat_cnt_o). Memories and
+// valid_i, x_re_i, x_im_i, valid_o, y_re_o, y_im_o, sat_cnt_o; first_i held
+// low: passes start with clear_i, tb_sdf_tokens drives the tokens). Memories and
 // registers start with random bits (--x-initial unique, randReset(2)), so
 // that a stale word that leaked into a valid output would show.
 template <class M>
@@ -259,6 +266,7 @@ class Rtl {
     m_->valid_i = 0;
     m_->x_re_i = 0;
     m_->x_im_i = 0;
+    if constexpr (HasFirst<M>::value) m_->first_i = 0;
     reset(*m_);
   }
   ~Rtl() { m_->final(); }

@@ -15,6 +15,10 @@
 // passes (the last word one cycle before clear_i), and have input gaps.
 // Directed data: full scale, most negative, zero, odd values (with h = 1/2:
 // exact ties of both parities, counted), and saturation (-1 x most negative).
+// Token mode (Tokens = 1, the overlapped passes): passes of PassLen = 2.5
+// lines follow each other after junk gaps of random length with no clear_i,
+// step_i switched to the next pass's step during the gap, as the frame
+// control does when the reader starts it; every output and first_o compared.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -22,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +36,7 @@
 #include "Vtm128f.h"
 #include "Vtm32.h"
 #include "Vtm32f.h"
+#include "Vtm32t.h"
 #include "fixedpoint/fixed.hpp"
 #include "tb_datapath.hpp"
 
@@ -352,6 +358,132 @@ void file_test(const std::string& file, std::uint64_t seed, int lines) {
   // Overwrite a loaded step through the port.
   b.write_random_step(1);
   b.pass(1, b.random_lines(lines, false), file + " step 1 rewritten", false);
+}
+
+// Token mode: the C model's MUL of hls/pass.hpp (mul_j_ restarted on
+// `first`, the step of the token's pass), junk tokens zero.
+TEST(RtlTransferMul, TokensN32) {
+  using P = hls::Params<32>;
+  using S = P::Spectrum;
+  using Coef = P::Coef;
+  constexpr int kPassLen = 80;  // 2.5 lines: a pass need not end on a line (tilt rows)
+  Stim st(kW, 54);
+  VerilatedContext ctx;
+  ctx.randReset(2);
+  ctx.randSeed(54);
+  Vtm32t m(&ctx);
+  m.clear_i = 0;
+  m.valid_i = 0;
+  m.first_i = 0;
+  m.tbl_we_i = 0;
+  m.step_i = 0;
+  reset(m);
+  auto clock = [&] {
+    m.clk_i = 1;
+    m.eval();
+    m.clk_i = 0;
+    m.eval();
+  };
+  Table table(kMaxSteps);
+  for (int k = 0; k < kMaxSteps; ++k) {
+    table[k].resize(P::N);
+    for (int b = 0; b < P::N; ++b) {
+      std::int64_t re, im;
+      unit_coef(st, kWc, re, im);
+      if (b % 7 == 0) re = -kOne, im = 0;  // -1 x most negative saturates
+      table[k][b] = {re, im};
+      m.tbl_we_i = 1;
+      set_port(m.tbl_addr_i, k * P::N + b);
+      set_port(m.tbl_wdata_i, (bits_of(im, kWc) << kWc) | bits_of(re, kWc));
+      clock();
+    }
+  }
+  m.tbl_we_i = 0;
+  m.clear_i = 1;
+  clock();
+  m.clear_i = 0;
+  std::vector<int> steps;
+  for (int p = 0; p < 12; ++p) steps.push_back(static_cast<int>(st.uniform(0, kMaxSteps - 1)));
+  // The reader starts the first pass long before its first token reaches
+  // the multiply: step_i holds that pass's step from then on.
+  set_port(m.step_i, static_cast<std::uint64_t>(steps[0]));
+  clock();
+
+  // Reference: the expected output of each cycle's input, 4 cycles later.
+  struct Exp {
+    bool valid = false, first = false;
+    std::int64_t re = 0, im = 0;
+  };
+  std::deque<Exp> line(3, Exp{});
+  SaturationCounter sat_ref;
+  std::uint64_t sat_rtl = 0;
+  int pass_step = -1, k = 0, firsts = 0;
+  const int passes = static_cast<int>(steps.size());
+  long cycle = 0;
+  bool ok = true;
+  auto run = [&](bool valid, bool first, std::int64_t re, std::int64_t im, int step_now) {
+    m.valid_i = valid;
+    m.first_i = first;
+    set_port(m.step_i, static_cast<std::uint64_t>(step_now));
+    set_port(m.x_re_i, bits_of(re, kW));
+    set_port(m.x_im_i, bits_of(im, kW));
+    Exp e;
+    if (valid) {
+      if (first) {
+        pass_step = step_now;
+        k = 0;
+      }
+      const bool real = pass_step >= 0 && k < kPassLen;
+      std::pair<std::int64_t, std::int64_t> w{0, 0};
+      if (real) w = table[pass_step][k % P::N];
+      const fx::complex<S> x(nlcwfs::from_raw<S>(re), nlcwfs::from_raw<S>(im));
+      const hls::CoefC<P> h(nlcwfs::from_raw<Coef>(w.first), nlcwfs::from_raw<Coef>(w.second));
+      const auto y = fx::quantise_complex<S>(fx::cmul4(x, h), &sat_ref);
+      e = Exp{true, first, static_cast<std::int64_t>(nlcwfs::raw_bits(y.re)),
+              static_cast<std::int64_t>(nlcwfs::raw_bits(y.im))};
+      if (real) ++k;
+    }
+    line.push_back(e);
+    clock();
+    ++cycle;
+    const Exp want = line.front();
+    line.pop_front();
+    sat_rtl += m.sat_cnt_o;
+    const bool got_valid = m.valid_o != 0, got_first = m.first_o != 0;
+    const std::int64_t gre = sext(m.y_re_o, kW), gim = sext(m.y_im_o, kW);
+    if (ok && (got_valid != want.valid || (want.valid && (gre != want.re || gim != want.im || got_first != want.first)))) {
+      ADD_FAILURE() << "tokens, cycle " << cycle << ": RTL " << got_valid << " (" << gre << ", " << gim << ") first "
+                    << got_first << ", C model " << want.valid << " (" << want.re << ", " << want.im << ") first "
+                    << want.first;
+      ok = false;
+    }
+    firsts += got_valid && got_first ? 1 : 0;
+  };
+  int step_now = steps[0];
+  for (int p = 0; p < passes && ok; ++p) {
+    for (int i = 0; i < kPassLen; ++i) {
+      while (p % 3 == 2 && st.chance(0.3)) run(false, false, 0, 0, step_now);
+      std::int64_t re, im;
+      st.disk(1.0, re, im);
+      if (p % 4 == 3 && i < P::N) re = im = min_raw(kW);  // -1 x most negative and friends saturate
+      run(true, i == 0, re, im, step_now);
+    }
+    // The gap: junk; the reader starts the next pass (step_i changes) some
+    // clocks before its first token reaches the multiply.
+    const int gap = static_cast<int>(st.uniform(P::N / 2, 3 * P::N));
+    const int switch_at = static_cast<int>(st.uniform(0, gap - 1));
+    for (int i = 0; i < gap; ++i) {
+      if (i == switch_at && p + 1 < passes) step_now = steps[p + 1];
+      run(true, false, 0, 0, step_now);
+    }
+  }
+  for (int i = 0; i < 6; ++i) run(false, false, 0, 0, step_now);
+  EXPECT_EQ(firsts, passes);
+  EXPECT_EQ(sat_rtl, sat_ref.count());
+  EXPECT_GT(sat_ref.count(), 0u);
+  std::printf("[ tokens ] %d passes, %llu saturation events\n", passes,
+              static_cast<unsigned long long>(sat_ref.count()));
+  m.final();
 }
 
 TEST(RtlTransferMul, FileN32) { file_test<Vtm32f, hls::Params<32>>("default_dr4_transfer.mem", 52, 3); }
