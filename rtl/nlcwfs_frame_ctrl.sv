@@ -30,6 +30,18 @@
 //   UNLOAD  the phase words out (rtl/nlcwfs_unload.sv).
 //   DRAIN   after a long plane: words are taken and dropped up to TLAST.
 //   DONE    one cycle: done_o, the status word final.
+// Overlap (the overlapped passes, hls::Params::kOverlapPasses;
+// docs/architecture.md, "Overlapped passes"): the reader streams tokens
+// through PASS (pass_run_o) and starts the next pass Gap junk tokens after
+// the last pixel of the one before (Gap + TiltLatency after the tilt
+// start's rotator pass: gap_len_o, gap_done_i) instead of after its last
+// write. The reader's pass (the settings pass_*_o) then runs ahead of the
+// writer's (the loop's end, the metric, the counters): after a loop's last
+// pass the reader has begun the next loop's first, unless the loop is the
+// frame's last allowed one; a frame that stops early leaves it unwritten
+// (the writes end with PASS), and its saturation events uncounted
+// (rtl/nlcwfs_top.sv). Every count below is the writer's, so a pass counts
+// from the last write before it to its own.
 // The status word is hls/params.hpp Status, bit for bit; a frame with a
 // framing or configuration error holds only its error bit. start_i outside
 // IDLE is ignored and sets start_while_busy in that frame's status.
@@ -39,7 +51,10 @@
 module nlcwfs_frame_ctrl #(
   parameter int unsigned Log2N     = 7,
   parameter int unsigned MaxPlanes = 8,
-  parameter bit          VariantUnits = 1'b0  // the GS variant units (nlcwfs_tail, nlcwfs_a0_gain)
+  parameter bit          VariantUnits = 1'b0,  // the GS variant units (nlcwfs_tail, nlcwfs_a0_gain)
+  parameter bit          Overlap      = 1'b0,  // overlapped passes (above)
+  parameter int unsigned Gap          = 16,    // Overlap: hls::CycleModel::gap()
+  parameter int unsigned TiltLatency  = 20     // Overlap: hls::Params::kTiltLatency, the rotator's
 ) (
   input  logic                           clk_i,
   input  logic                           rst_ni,
@@ -81,6 +96,9 @@ module nlcwfs_frame_ctrl #(
   output logic [1:0]                     pass_mode_o,    // 0 plain, 1 replace, 2 support
   output logic                           pass_from_init_o,
   input  logic                           pass_last_i,    // the pass's last write is this cycle
+  output logic                           pass_run_o,     // Overlap: the reader streams tokens
+  output logic [15:0]                    gap_len_o,      // Overlap: junk tokens after the reader's pass
+  input  logic                           gap_done_i,     // Overlap: the gap's last junk token is this cycle
   input  logic [63:0]                    metric_i,
   output logic                           metric_valid_o,
   output logic                           unload_active_o,
@@ -179,17 +197,54 @@ module nlcwfs_frame_ctrl #(
   end
 
   // ---- the pass schedule ----
-  logic [SW:0]   pass_q;          // pass within the loop, 0 .. 2P + 1
+  logic [SW:0]   pass_q;          // the writer's pass within the loop, 0 .. 2P + 1
   logic          pass_start_q;
   logic          converged_q, short_q, long_q, bad_q, busy_start_q;
   logic          last_pass_of_loop, converged_now;
+  logic [SW:0]   rd_pass;         // the reader's pass within the loop, and its loop
+  logic [7:0]    rd_iter;
+  logic          start_next;      // Overlap: the reader begins its next pass next cycle
 
-  assign pass_columns_o    = pass_q[0];
-  assign pass_step_o       = SW'(pass_q >> 1);
-  assign pass_mode_o       = !pass_q[0] ? 2'd0 : (pass_step_o == planes_o ? 2'd2 : 2'd1);
-  assign pass_from_init_o  = iter_q == '0 && pass_q == '0;
+  assign pass_columns_o    = rd_pass[0];
+  assign pass_step_o       = SW'(rd_pass >> 1);
+  assign pass_mode_o       = !rd_pass[0] ? 2'd0 : (pass_step_o == planes_o ? 2'd2 : 2'd1);
+  assign pass_from_init_o  = rd_iter == '0 && rd_pass == '0;
   assign pass_start_o      = pass_start_q;
-  assign last_pass_of_loop = pass_q == {pass_step_o, 1'b1} && pass_step_o == planes_o;
+  assign last_pass_of_loop = pass_q == {SW'(pass_q >> 1), 1'b1} && SW'(pass_q >> 1) == planes_o;
+
+  if (!Overlap) begin : g_back_to_back
+    // the reader is on the writer's pass
+    assign rd_pass    = pass_q;
+    assign rd_iter    = iter_q;
+    assign start_next = 1'b0;
+    assign pass_run_o = 1'b0;
+    assign gap_len_o  = '0;
+    logic unused_gap;
+    assign unused_gap = gap_done_i;
+  end else begin : g_overlap
+    logic [SW:0] rd_pass_q;
+    logic [7:0]  rd_iter_q;
+    logic        rd_loop_last, has_next;
+    assign rd_pass      = rd_pass_q;
+    assign rd_iter      = rd_iter_q;
+    assign rd_loop_last = rd_pass_q == {SW'(rd_pass_q >> 1), 1'b1} && SW'(rd_pass_q >> 1) == planes_o;
+    assign has_next     = !(rd_loop_last && rd_iter_q + 1'b1 == max_iter_q);
+    assign start_next   = state_q == StPass && state_d == StPass && gap_done_i && has_next;
+    assign pass_run_o   = state_q == StPass;
+    assign gap_len_o    = 16'(Gap) + (tilt_o && pass_from_init_o ? 16'(TiltLatency) : 16'd0);
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        rd_pass_q <= '0;
+        rd_iter_q <= '0;
+      end else if (state_q == StIdle && start_i) begin
+        rd_pass_q <= '0;
+        rd_iter_q <= '0;
+      end else if (start_next) begin
+        rd_pass_q <= rd_loop_last ? '0 : rd_pass_q + 1'b1;
+        if (rd_loop_last) rd_iter_q <= rd_iter_q + 1'b1;
+      end
+    end
+  end
   assign converged_now     = metric_i < tol_q;
   assign loop_ends         = pass_last_i && last_pass_of_loop;
   assign metric_valid_o    = loop_ends;
@@ -235,7 +290,8 @@ module nlcwfs_frame_ctrl #(
       busy_start_q <= 1'b0;
     end else begin
       state_q      <= state_d;
-      pass_start_q <= (state_q == StA0 && a0_done_i) || (state_q == StPass && pass_last_i && state_d == StPass);
+      pass_start_q <= (state_q == StA0 && a0_done_i) ||
+                      (Overlap ? start_next : state_q == StPass && pass_last_i && state_d == StPass);
       if (state_q == StIdle && start_i) begin
         iter_q       <= '0;
         pass_q       <= '0;

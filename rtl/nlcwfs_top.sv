@@ -43,6 +43,16 @@
 // load and CordicIters + 4 to the first pass); without them a frame that
 // asks for a variant is a bad configuration. On by default: the default
 // method uses them (docs/results.md, "What became default, and what did not").
+//
+// OverlapPasses (hls::Params::kOverlapPasses; docs/architecture.md,
+// "Overlapped passes"): the passes follow each other after G junk tokens
+// (hls::CycleModel::gap(), Gap below) instead of after the last write: the
+// datapath units run in token mode (rtl/nlcwfs_lane.sv), the reader streams
+// through the frame's passes (rtl/nlcwfs_pass_seq.sv), the frame control
+// runs the reader a pass ahead of the writer (rtl/nlcwfs_frame_ctrl.sv), and
+// the saturation events of the passes in flight are summed per pass parity
+// and counted when the pass's last word is written, so that the pass a
+// stopping frame drops takes its events with it. Off by default.
 module nlcwfs_top #(
   parameter int unsigned Log2N        = 7,
   parameter int unsigned MaxPlanes    = 8,
@@ -56,6 +66,7 @@ module nlcwfs_top #(
   parameter int unsigned GainW        = 18,
   parameter int unsigned MulLatency   = 3,
   parameter bit          VariantUnits = 1'b1,
+  parameter bit          OverlapPasses = 1'b0,
   parameter logic [31:0] FwdGrow      = 32'hffff_ffff,
   parameter logic [31:0] InvGrow      = 32'h0,
   parameter              TwiddleFile  = "",
@@ -93,6 +104,16 @@ module nlcwfs_top #(
   localparam int unsigned LaneSatW = $clog2(6 * Log2N + 10);
 
   localparam int unsigned Log2L = $clog2(Lanes);
+
+  // The cycle schedule (hls/cycles.hpp): d, a pixel's clocks from its read
+  // to its write, and G, the junk tokens between passes when overlapped.
+  localparam int unsigned TailLatency = 2 * CordicIters + 3 + (VariantUnits ? 8 : 0);  // hls kTailLatency
+  localparam int unsigned TiltIters = CordicIters / 2 >= 1 ? CordicIters / 2 : 1;          // hls kTiltIters
+  localparam int unsigned TiltLatency = TiltIters + 4;  // hls kTiltLatency (the rotators, rtl/nlcwfs_tilt_rotator.sv)
+  localparam int unsigned Fill = 2 * (N - 1) + 2 * Log2N + 3 + MulLatency + 2 * (Log2N - 2) * MulLatency +
+                                 TailLatency;
+  localparam int unsigned Corner = Fill - 2 * (N - 1) + 2 * (Lanes - 1);
+  localparam int unsigned Gap = Corner > N / 2 ? Corner : N / 2;
   if (Lanes != 1 && Lanes != 2 && Lanes != 4 && Lanes != 8 && Lanes != 16) begin : g_lanes
     $error("nlcwfs_top: Lanes = %0d: allowed 1, 2, 4, 8, 16", Lanes);
   end
@@ -188,10 +209,15 @@ module nlcwfs_top #(
     .pupil_wdata_o  (pupil_wdata)
   );
 
+  logic        pass_run, gap_done;
+  logic [15:0] gap_len;
   nlcwfs_frame_ctrl #(
     .Log2N       (Log2N),
     .MaxPlanes   (MaxPlanes),
-    .VariantUnits(VariantUnits)
+    .VariantUnits(VariantUnits),
+    .Overlap     (OverlapPasses),
+    .Gap         (Gap),
+    .TiltLatency (TiltLatency)
   ) u_ctrl (
     .clk_i           (clk_i),
     .rst_ni          (rst_ni),
@@ -230,6 +256,9 @@ module nlcwfs_top #(
     .pass_mode_o     (pass_mode),
     .pass_from_init_o(pass_from_init),
     .pass_last_i     (pass_last),
+    .pass_run_o      (pass_run),
+    .gap_len_o       (gap_len),
+    .gap_done_i      (gap_done),
     .metric_i        (metric),
     .metric_valid_o  (metric_valid_o),
     .unload_active_o (unload_active),
@@ -392,13 +421,18 @@ module nlcwfs_top #(
   logic [Lanes*Log2N-1:0]      rd_row, rd_col, tail_row, tail_col, wr_row, wr_col;
 
   nlcwfs_pass_seq #(
-    .Log2N(Log2N),
-    .Lanes(Lanes)
+    .Log2N (Log2N),
+    .Lanes (Lanes),
+    .Tokens(OverlapPasses)
   ) u_seq (
     .clk_i      (clk_i),
     .rst_ni     (rst_ni),
     .start_i    (pass_start),
     .columns_i  (pass_columns),
+    .clear_i    (a0_start),
+    .run_i      (pass_run),
+    .gap_len_i  (gap_len),
+    .gap_done_o (gap_done),
     .rd_valid_o (rd_valid),
     .rd_pixel_o (rd_pixel),
     .rd_row_o   (rd_row),
@@ -414,7 +448,12 @@ module nlcwfs_top #(
 
   // ---- reader: the frame buffer, or a0 on the pupil in the frame's first pass ----
   logic [Lanes*2*DataW-1:0] fb_rdata, fb_wdata;
-  logic                     tok_q, pix_q;
+  logic                     tok_q, pix_q, first_q, rot_pix_q;
+  logic                     fb_we;
+  logic                     rotating;  // the reader's pass is the tilt start's rotator pass
+  // Overlapped, the pass a stopping frame drops writes nothing (its words
+  // still drain through the lanes after PASS).
+  assign fb_we = y_valid && (!OverlapPasses || pass_run);
   logic [Lanes-1:0]         pupil_bit;
   logic [Lanes*DataW-1:0]   x_re, x_im, y_re, y_im;
 
@@ -428,7 +467,7 @@ module nlcwfs_top #(
     .rrow_i (rd_row),
     .rcol_i (rd_col),
     .rdata_o(fb_rdata),
-    .we_i   (y_valid),
+    .we_i   (fb_we),
     .wrow_i (wr_row),
     .wcol_i (wr_col),
     .wdata_i(fb_wdata)
@@ -436,18 +475,21 @@ module nlcwfs_top #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      tok_q <= 1'b0;
-      pix_q <= 1'b0;
+      tok_q     <= 1'b0;
+      pix_q     <= 1'b0;
+      first_q   <= 1'b0;
+      rot_pix_q <= 1'b0;
     end else begin
-      tok_q <= rd_valid;
-      pix_q <= rd_pixel;
+      tok_q     <= rd_valid;
+      pix_q     <= rd_pixel;
+      first_q   <= pass_start;
+      rot_pix_q <= rotating && rd_pixel;
     end
   end
 
   // The first pass with the tilt start reads through the rotators: every
   // token (flush ones too) reaches the lanes CordicIters + 4 cycles later
   // (hls::Params::kTiltLatency).
-  logic                   rotating;
   logic                   lane_valid;
   logic [Lanes-1:0]       rot_valid;
   logic [Lanes*DataW-1:0] rot_re, rot_im;
@@ -455,7 +497,31 @@ module nlcwfs_top #(
   logic [Lanes*Log2N-1:0] rd_col_q;  // the column of the data cycle's pixel
   always_ff @(posedge clk_i) rd_col_q <= rd_col;
   assign rotating   = VariantUnits && tilt_on && pass_from_init;
-  assign lane_valid = rotating ? rot_valid[0] : tok_q;  // lock step: lane 0's stands for all
+  // Overlapped, only the rotator pass's pixels go through the rotators; the
+  // junk after them goes straight to the lanes, except while the rotators
+  // drain (as the C model: hls/pass.hpp, the reader). Each pass's first
+  // token is tagged (first_q), through the rotators by a pipe beside them.
+  logic lane_first, rot_first;
+  if (OverlapPasses) begin : g_tokens_in
+    logic [TiltLatency-1:0] rot_first_q;
+    nlcwfs_valid_pipe #(.Depth(TiltLatency)) u_rot_first (
+      .clk_i  (clk_i),
+      .rst_ni (rst_ni),
+      .valid_i(rot_pix_q && first_q),
+      .valid_o(rot_first_q)
+    );
+    assign rot_first  = rot_first_q[TiltLatency-1];
+    assign lane_valid = rot_valid[0] | (tok_q & ~rot_pix_q);  // lock step: lane 0's stands for all
+    assign lane_first = rot_valid[0] ? rot_first : first_q & ~rot_pix_q;
+  end else begin : g_flush_in
+    assign rot_first  = 1'b0;
+    assign lane_valid = rotating ? rot_valid[0] : tok_q;  // lock step: lane 0's stands for all
+    assign lane_first = 1'b0;
+    logic unused_first;
+    assign unused_first = ^{first_q, rot_pix_q, rot_first};
+  end
+  logic lane_rot;  // the lanes take the rotators' words
+  assign lane_rot = OverlapPasses ? rot_valid[0] : rotating;
   logic unused_rot_valid;
   assign unused_rot_valid = ^rot_valid;
   if (!VariantUnits) begin : g_no_rotators
@@ -469,16 +535,17 @@ module nlcwfs_top #(
   logic [Lanes*AmpW-1:0]     amp_rdata;
   logic [Lanes*AngleW-1:0]   phase_rdata, phase_wdata_l;
   logic [Lanes*64-1:0]       metric_l;
-  logic [Lanes*LaneSatW-1:0] lane_sat_l;
+  logic [Lanes*LaneSatW-1:0] lane_sat_l, lane_sat_odd_l;
+  logic [Lanes*SW-1:0]       tail_plane_l;
   // (row, column) of each lane's tail accesses, for the banked memories.
   logic [Lanes*Log2N-1:0]    amp_rrow, amp_rcol, tph_rrow, tph_rcol, tph_wrow, tph_wcol;
 
   for (genvar i = 0; i < Lanes; i++) begin : g_lane
     localparam int unsigned D = i * DataW;
     // a0 (ufixed<AmpW, 0>) as Data (fixed<DataW, 1>): the same LSB, one more bit.
-    assign x_re[D+:DataW] = rotating ? rot_re[D+:DataW] : !pix_q ? '0 :
+    assign x_re[D+:DataW] = lane_rot ? rot_re[D+:DataW] : !pix_q ? '0 :
                             pass_from_init ? (pupil_bit[i] ? {1'b0, a0} : '0) : fb_rdata[2*D+:DataW];
-    assign x_im[D+:DataW] = rotating ? rot_im[D+:DataW] : !pix_q || pass_from_init ? '0 :
+    assign x_im[D+:DataW] = lane_rot ? rot_im[D+:DataW] : !pix_q || pass_from_init ? '0 :
                             fb_rdata[2*D+DataW+:DataW];
     if (VariantUnits) begin : g_rotator
       nlcwfs_tilt_rotator #(
@@ -496,7 +563,7 @@ module nlcwfs_top #(
         .clk_i  (clk_i),
         .rst_ni (rst_ni),
         .clear_i(pass_start),
-        .valid_i(rotating && tok_q),
+        .valid_i(OverlapPasses ? rot_pix_q : rotating && tok_q),
         .pixel_i(pix_q),
         .pupil_i(pupil_bit[i]),
         .col_i  (rd_col_q[i*Log2N+:Log2N]),
@@ -528,6 +595,8 @@ module nlcwfs_top #(
       .MulLatency  (MulLatency),
       .MaxSteps    (MaxSteps),
       .VariantUnits(VariantUnits),
+      .Tokens      (OverlapPasses),
+      .Lanes       (Lanes),
       .FwdGrow     (FwdGrow),
       .InvGrow     (InvGrow),
       .TwiddleFile (TwiddleFile),
@@ -536,7 +605,7 @@ module nlcwfs_top #(
     ) u_lane (
       .clk_i        (clk_i),
       .rst_ni       (rst_ni),
-      .clear_i      (pass_start),
+      .clear_i      (OverlapPasses ? a0_start : pass_start),
       .step_i       (pass_step),
       .mode_i       (pass_mode),
       .crop_lo_i    (crop_lo),
@@ -546,9 +615,11 @@ module nlcwfs_top #(
       .a0g_i        (a0g),
       .inv_gain2_i  (inv_gain2),
       .x_valid_i    (lane_valid),
+      .x_first_i    (lane_first),
       .x_re_i       (x_re[D+:DataW]),
       .x_im_i       (x_im[D+:DataW]),
       .tail_step_o  (tail_step_l[i]),
+      .tail_plane_o (tail_plane_l[i*SW+:SW]),
       .tail_row_i   (tail_row[i*Log2N+:Log2N]),
       .tail_col_i   (tail_col[i*Log2N+:Log2N]),
       .amp_re_o     (amp_re_l[i]),
@@ -568,6 +639,7 @@ module nlcwfs_top #(
       .y_im_o       (y_im[D+:DataW]),
       .metric_o     (metric_l[i*64+:64]),
       .sat_cnt_o    (lane_sat_l[i*LaneSatW+:LaneSatW]),
+      .sat_odd_o    (lane_sat_odd_l[i*LaneSatW+:LaneSatW]),
       .tbl_we_i     (tbl_we),
       .tbl_addr_i   (tbl_addr),
       .tbl_wdata_i  (tbl_wdata)
@@ -620,7 +692,7 @@ module nlcwfs_top #(
   ) u_amp (
     .clk_i   (clk_i),
     .re_i    (|amp_re_l),
-    .rplane_i(pass_step[PW-1:0]),
+    .rplane_i(OverlapPasses ? tail_plane_l[PW-1:0] : pass_step[PW-1:0]),
     .rrow_i  (amp_rrow),
     .rcol_i  (amp_rcol),
     .rdata_o (amp_rdata),
@@ -676,15 +748,52 @@ module nlcwfs_top #(
   // ---- the metric and the saturation events, summed over the lanes ----
   // 64-bit sums that cannot wrap (the metric is < N^2 2^30), so the order
   // does not matter: the C model sums the lanes at the end of the pass.
-  localparam int unsigned IncW = LaneSatW + Log2L + 2;
-  logic [IncW-1:0] lanes_sat;
+  localparam int unsigned LanesW = LaneSatW + Log2L + 2;
+  logic [LanesW-1:0] lanes_sat, lanes_odd;
   always_comb begin
     metric    = '0;
     lanes_sat = '0;
+    lanes_odd = '0;
     for (int unsigned i = 0; i < Lanes; i++) begin
       metric    = metric + metric_l[i*64+:64];
-      lanes_sat = lanes_sat + IncW'(lane_sat_l[i*LaneSatW+:LaneSatW]) + IncW'(rot_sat[2*i+:2]);
+      lanes_sat = lanes_sat + LanesW'(lane_sat_l[i*LaneSatW+:LaneSatW]) + LanesW'(rot_sat[2*i+:2]);
+      lanes_odd = lanes_odd + LanesW'(lane_sat_odd_l[i*LaneSatW+:LaneSatW]);
     end
+  end
+  logic unused_lane_planes;
+  assign unused_lane_planes = ^tail_plane_l;
+
+  // The lanes' events that reach the counter: back to back, as they come;
+  // overlapped, per pass parity (the rotators' are the first pass's: even),
+  // each parity's sum counted when its pass's last word is written. At most
+  // N^2 (6 log2 N + 10) + 2 N^2 events a pass.
+  localparam int unsigned PendW = 2 * Log2N + LaneSatW + 1;
+  localparam int unsigned IncW = OverlapPasses ? PendW + 1 : LanesW;
+  logic [IncW-1:0] lanes_inc;
+  if (OverlapPasses) begin : g_sat_slots
+    logic [PendW-1:0] even_q, odd_q, even_now, odd_now;
+    logic             ws, commit;
+    assign odd_now   = PendW'(lanes_odd);
+    assign even_now  = PendW'(lanes_sat) - PendW'(lanes_odd);
+    assign ws        = passes[0];  // the parity of the pass the writer is on
+    assign commit    = pass_last && pass_run;
+    assign lanes_inc = !commit ? '0 : ws ? IncW'(odd_q) + IncW'(odd_now) : IncW'(even_q) + IncW'(even_now);
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        even_q <= '0;
+        odd_q  <= '0;
+      end else if (a0_start) begin
+        even_q <= '0;  // a dropped pass's events go with it
+        odd_q  <= '0;
+      end else begin
+        even_q <= commit && !ws ? '0 : even_q + even_now;
+        odd_q  <= commit && ws ? '0 : odd_q + odd_now;
+      end
+    end
+  end else begin : g_sat_direct
+    assign lanes_inc = lanes_sat;
+    logic unused_odd;
+    assign unused_odd = ^lanes_odd;
   end
 
   nlcwfs_sat_counter #(
@@ -693,7 +802,7 @@ module nlcwfs_top #(
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
     .clear_i (frame_start),
-    .inc_i   (lanes_sat + IncW'(load_sat) + (a0_done ? IncW'(a0_sat) : '0) + IncW'({a0g_done & a0g_sat})),
+    .inc_i   (lanes_inc + IncW'(load_sat) + (a0_done ? IncW'(a0_sat) : '0) + IncW'({a0g_done & a0g_sat})),
     .count_o (sat_count),
     .sticky_o(sat_sticky)
   );

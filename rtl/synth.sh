@@ -2,17 +2,21 @@
 # Area of the RTL with yosys: synth_xilinx -family xcup (UltraScale+) on the
 # top (nlcwfs_top) or on one module, at grid size N and L lanes.
 #
-#   bash rtl/synth.sh [--n N] [--lanes L] [--variants on|off] [--module NAME] [--build DIR] [--keep DIR]
+#   bash rtl/synth.sh [--n N] [--lanes L] [--variants on|off] [--overlap on|off] [--module NAME]
+#                     [--build DIR] [--keep DIR]
 #
 # --variants on builds the GS variant units (VariantUnits = 1: the relaxed
 # replacement and the pupil-amplitude reset, docs/architecture.md section 5),
 # the default as in the top; off builds the plain loop (VariantUnits = 0).
+# --overlap on builds the passes overlapped (OverlapPasses = 1,
+# docs/architecture.md section 8); off, the default, back to back.
 #
 # The ROMs load the table generator's files from DIR/hls/generated (DIR: the
 # CMake build, default build/; the generator target is built when the files
 # are missing). The full yosys log goes to stderr's tail on failure and to
 # --keep DIR/yosys.log if asked. The last line on stdout is one JSON object:
-#   {"module": ..., "n": ..., "lanes": ..., "variants": ..., "dsp": ..., "bram36": ..., "lut": ..., "ff": ...}
+#   {"module": ..., "n": ..., "lanes": ..., "variants": ..., "overlap": ..., "dsp": ..., "bram36": ...,
+#    "lut": ..., "ff": ...}
 # bram36 counts a RAMB18E2 as half a RAMB36E2; lut counts logic LUTs plus LUTs
 # used as RAM and shift registers; ff counts every flip-flop primitive.
 set -euo pipefail
@@ -22,11 +26,13 @@ n=128
 lanes=1
 variants=on
 variants_given=no
+overlap=off
+overlap_given=no
 module=nlcwfs_top
 build=${NLCWFS_BUILD_DIR:-$root/build}
 keep=""
 
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
 die() {
   echo "synth.sh: $*" >&2
   exit 2
@@ -37,11 +43,12 @@ while [ $# -gt 0 ]; do
     --n) n=${2:-}; shift 2 ;;
     --lanes) lanes=${2:-}; shift 2 ;;
     --variants) variants=${2:-}; variants_given=yes; shift 2 ;;
+    --overlap) overlap=${2:-}; overlap_given=yes; shift 2 ;;
     --module) module=${2:-}; shift 2 ;;
     --build) build=${2:-}; shift 2 ;;
     --keep) keep=${2:-}; shift 2 ;;
     -h|--help) usage; exit 0 ;;
-    *) die "unknown argument '$1'; allowed: --n N, --lanes L, --variants on|off, --module NAME, --build DIR, --keep DIR" ;;
+    *) die "unknown argument '$1'; allowed: --n N, --lanes L, --variants on|off, --overlap on|off, --module NAME, --build DIR, --keep DIR" ;;
   esac
 done
 
@@ -52,6 +59,10 @@ esac
 case "$variants" in
   on|off) ;;
   *) die "--variants $variants: allowed on, off" ;;
+esac
+case "$overlap" in
+  on|off) ;;
+  *) die "--overlap $overlap: allowed on, off" ;;
 esac
 case "$lanes" in
   1|2|4|8|16) ;;
@@ -80,6 +91,11 @@ elif [ "$variants" = on ]; then
   params="$params -set VariantUnits 1"
 else
   params="$params -set VariantUnits 0"
+fi
+if ! has OverlapPasses; then
+  [ "$overlap_given" = no ] || die "--overlap $overlap: $module has no OverlapPasses parameter"
+elif [ "$overlap" = on ]; then
+  params="$params -set OverlapPasses 1"
 fi
 has TwiddleFile && params="$params -set TwiddleFile \"$twiddle\""
 has CordicFile && params="$params -set CordicFile \"$cordic\""
@@ -115,6 +131,6 @@ lut=$(count '^(LUT[1-6]|RAM[0-9]+[MSX]|RAM[0-9]+X[0-9]+[DS]|SRL16E|SRLC32E)$')
 ff=$(count '^(FDRE|FDSE|FDCE|FDPE)$')
 bram36=$(awk -v a="$ramb36" -v b="$ramb18" 'BEGIN { printf "%g", a + b / 2 }')
 
-echo "synth.sh: $module at N = $n, lanes = $lanes, variants $variants: $dsp DSP48E2, $ramb36 RAMB36E2 + $ramb18 RAMB18E2, $lut LUT, $ff FF (yosys $secs s)" >&2
-printf '{"module": "%s", "n": %d, "lanes": %d, "variants": "%s", "dsp": %d, "bram36": %s, "lut": %d, "ff": %d}\n' \
-  "$module" "$n" "$lanes" "$variants" "$dsp" "$bram36" "$lut" "$ff"
+echo "synth.sh: $module at N = $n, lanes = $lanes, variants $variants, overlap $overlap: $dsp DSP48E2, $ramb36 RAMB36E2 + $ramb18 RAMB18E2, $lut LUT, $ff FF (yosys $secs s)" >&2
+printf '{"module": "%s", "n": %d, "lanes": %d, "variants": "%s", "overlap": "%s", "dsp": %d, "bram36": %s, "lut": %d, "ff": %d}\n' \
+  "$module" "$n" "$lanes" "$variants" "$overlap" "$dsp" "$bram36" "$lut" "$ff"

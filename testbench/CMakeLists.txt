@@ -104,8 +104,14 @@ set(NLCWFS_RTL_TOPS "32:5:default_dr4:0:" "128:7:default_dr8:1:" "32:5:default_d
 # is the N = 32 top with 4 lanes, CI's lanes cosimulation (testbench/cosim
 # rtl_n32l4.cpp); Vtop32l4v the same with the GS variant units.
 set(NLCWFS_RTL_LANE_TOPS "32:5:default_dr4:0:l4:4" "32:5:default_dr4:1:l4v:4")
+# The tops with the passes overlapped (OverlapPasses: docs/architecture.md,
+# "Overlapped passes"): n:log2n:cfg:variants:suffix:lanes:overlap. CI's
+# overlapped cosimulation at 1 and 4 lanes, with the GS variant units (so
+# the tilt start's rotator pass and the relaxed replacement run overlapped
+# too; a plain configuration runs on them as well).
+set(NLCWFS_RTL_OVERLAP_TOPS "32:5:default_dr4:1:vo:1:1" "32:5:default_dr4:1:l4vo:4:1")
 # nlcwfs_rtl_top(LIB SPEC [nlcwfs_rtl_model options]): the top of SPEC,
-# n:log2n:cfg:variants[:suffix[:lanes]], into LIB as class Vtop<n><suffix>.
+# n:log2n:cfg:variants[:suffix[:lanes[:overlap]]], into LIB as class Vtop<n><suffix>.
 function(nlcwfs_rtl_top lib spec)
   string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 n)
@@ -121,8 +127,13 @@ function(nlcwfs_rtl_top lib spec)
   if(len GREATER 5)
     list(GET parts 5 lanes)
   endif()
+  set(overlap 0)
+  if(len GREATER 6)
+    list(GET parts 6 overlap)
+  endif()
   nlcwfs_rtl_model(${lib} PREFIX Vtop${n}${suffix} TOP nlcwfs_top ${ARGN}
-                   PARAMS -GLog2N=${log2n} -GLanes=${lanes} "-GVariantUnits=1'b${variants}" -GTwiddleFile=\"${NLCWFS_HLS_GEN}/${cfg}_twiddle.mem\"
+                   PARAMS -GLog2N=${log2n} -GLanes=${lanes} "-GVariantUnits=1'b${variants}"
+                          "-GOverlapPasses=1'b${overlap}" -GTwiddleFile=\"${NLCWFS_HLS_GEN}/${cfg}_twiddle.mem\"
                           -GCordicFile=\"${NLCWFS_HLS_GEN}/${cfg}_cordic.mem\")
 endfunction()
 
@@ -152,6 +163,11 @@ foreach(top ${NLCWFS_RTL_LANE_TOPS})
   nlcwfs_rtl_split_top(${top} TRACE)
 endforeach()
 
+# The overlapped tops: built split, without waveforms (CI's budget).
+foreach(top ${NLCWFS_RTL_OVERLAP_TOPS})
+  nlcwfs_rtl_split_top(${top})
+endforeach()
+
 # The other lane counts at N = 32 (L = 2, 8, 16, plain and with the GS
 # variant units) for testbench/cosim_all_lanes.sh, issue 11's cosimulation
 # at every L (docs/results.md, "The lanes in the RTL, cosimulated"). Off by
@@ -176,7 +192,8 @@ find_package(ZLIB REQUIRED)  # FST waveforms
 target_link_libraries(nlcwfs_rtl_tops PUBLIC ZLIB::ZLIB)
 
 add_library(nlcwfs_cosim STATIC cosim/cosim.cpp cosim/rtl_n32.cpp cosim/rtl_n32v.cpp cosim/rtl_n128.cpp)
-target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp cosim/rtl_n32l4v.cpp ${NLCWFS_RTL_ALL_LANE_WRAPPERS})
+target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp cosim/rtl_n32l4v.cpp cosim/rtl_n32vo.cpp cosim/rtl_n32l4vo.cpp
+                                    ${NLCWFS_RTL_ALL_LANE_WRAPPERS})
 if(NLCWFS_RTL_ALL_LANES)
   target_compile_definitions(nlcwfs_cosim PRIVATE NLCWFS_RTL_ALL_LANES=1)
 endif()
@@ -192,13 +209,14 @@ endforeach()
 
 # Top-level benches: bit-exact cosimulation against the C model (label rtl)
 # and the cycle counts against hls/cycles.hpp (label cycles).
-foreach(bench tb_top tb_top_cycles)
+foreach(bench tb_top tb_top_cycles tb_top_overlap)
   add_executable(${bench} ${CMAKE_CURRENT_SOURCE_DIR}/top/${bench}.cpp)
   target_link_libraries(${bench} PRIVATE nlcwfs_cosim GTest::gtest GTest::gtest_main nlcwfs_warnings)
   target_include_directories(${bench} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 gtest_discover_tests(tb_top PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(tb_top_cycles PROPERTIES LABELS cycles DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tb_top_overlap PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 60)
 
 get_property(libs GLOBAL PROPERTY NLCWFS_RTL_LIBRARIES)
 foreach(lib ${libs})

@@ -13,7 +13,10 @@
 // frame counter less the P N^2 / L input beats; docs/architecture.md, "Lanes").
 // --trace FILE.fst writes the waveform of the first screen's run; --lanes L
 // runs the RTL top with L lanes (refused, naming the built ones, if none is
-// built for that N and L), against the C model at L lanes.
+// built for that N and L), against the C model at L lanes. --overlap runs
+// the top with the passes overlapped (docs/architecture.md, "Overlapped
+// passes"; built at N = 32 for 1 and 4 lanes, with the GS variant units),
+// against the C model with them overlapped; the key overlap says which.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -54,6 +57,7 @@ struct CosimOptions {
   std::string trace;
   double stall_in = 0.0, stall_out = 0.0;
   int lanes = 1;
+  bool overlap = false;
 };
 
 #ifdef NLCWFS_HAVE_VERILATOR
@@ -92,19 +96,21 @@ void run_cosim(const CosimOptions& o) {
     throw std::invalid_argument("cosim: grid n = " + std::to_string(n) + ": the RTL is built for n = " + sizes +
                                 " (--n, or a design that gives one of them)");
   }
-  const std::vector<int> built_lanes = cosim::rtl_lanes(n);
+  const std::vector<int> built_lanes = o.overlap ? cosim::rtl_overlap_lanes(n) : cosim::rtl_lanes(n);
   if (std::find(built_lanes.begin(), built_lanes.end(), o.lanes) == built_lanes.end()) {
     std::string lanes;
     for (int l : built_lanes) lanes += (lanes.empty() ? "" : ", ") + std::to_string(l);
-    throw std::invalid_argument("cosim: --lanes " + std::to_string(o.lanes) + ": the RTL at n = " +
-                                std::to_string(n) + " is built for lanes " + lanes);
+    throw std::invalid_argument("cosim: --lanes " + std::to_string(o.lanes) + (o.overlap ? " --overlap" : "") +
+                                ": the RTL at n = " + std::to_string(n) +
+                                (lanes.empty() ? std::string(" has no such top") : " is built for lanes " + lanes));
   }
   // The GS variants of the config (by default the pupil amplitude reset and
   // the relaxed replacement) go into the kernel config; the RTL top and the
   // C model instance are the ones with the variant units wherever the config
   // needs them, and at N = 128 always (that top has them).
   const hls::TableWords tables = hls::host_tables(setup, gs, hls::FixedWidths());
-  const bool variant_units = cosim::rtl_variant_units(n, tables.config.variant_in_use());
+  // (The overlapped tops have the variant units.)
+  const bool variant_units = o.overlap || cosim::rtl_variant_units(n, tables.config.variant_in_use());
   const Simulation sim = simulate_screens(o.sensor);
 
   json per_screen = json::array();
@@ -120,10 +126,11 @@ void run_cosim(const CosimOptions& o) {
     long clamped = 0;
     const std::vector<std::uint16_t> words =
         hls::to_detector_words(setup, m.intensities, hls::auto_gain(setup, m.intensities), &clamped);
-    const cosim::ModelResult c = cosim::run_c_model(tables, words, variant_units, o.lanes);
+    const cosim::ModelResult c = cosim::run_c_model(tables, words, variant_units, o.lanes, o.overlap);
     cosim::RtlOptions opt;
     opt.variant_units = variant_units;
     opt.lanes = o.lanes;
+    opt.overlap = o.overlap;
     opt.stall_in = o.stall_in;
     opt.stall_out = o.stall_out;
     opt.seed = sim.seeds[s];
@@ -194,6 +201,7 @@ void run_cosim(const CosimOptions& o) {
                   {"assumed_clock_hz", kAssumedClockHz},
                   {"frame_time_ms_at_250mhz", sum_frame / k / kAssumedClockHz * 1e3},
                   {"lanes", o.lanes},
+                  {"overlap", o.overlap},
                   {"frame_latency_us", sum_latency / k / kAssumedClockHz * 1e6},
                   {"rms_wfe_nm", sum_rtl / k},
                   {"fixed_rms_wfe_nm", sum_fix / k},
@@ -201,8 +209,10 @@ void run_cosim(const CosimOptions& o) {
   if (o.out.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("cosim: N = %d, %zu planes, %d lane(s), %zu screen(s) from seed %llu, RTL against the C model\n", n,
-                setup.planes.size(), o.lanes, sim.screens.size(), static_cast<unsigned long long>(sim.seeds.front()));
+    std::printf("cosim: N = %d, %zu planes, %d lane(s), passes %s, %zu screen(s) from seed %llu, RTL against the "
+                "C model\n",
+                n, setup.planes.size(), o.lanes, o.overlap ? "overlapped" : "back to back", sim.screens.size(),
+                static_cast<unsigned long long>(sim.seeds.front()));
     std::printf("  bit-exact (every phase word, metric, status word): %s\n",
                 all_exact ? "yes" : ("NO: " + first_difference).c_str());
     std::printf("  cycles per loop %llu, bound 2(P+1)N^2/L = %.0f, ratio %.4f\n",
@@ -241,6 +251,8 @@ void register_cosim(CLI::App& app) {
            Bounds::at_least(0.0, 0.95));
   add_integer(c, "--lanes", o->lanes, "Lanes of the RTL top (and of the C model's clocks): 1, 2, 4, 8 or 16", 1, 16,
               [](long long v) { return v == 1 || v == 2 || v == 4 || v == 8 || v == 16; }, "1, 2, 4, 8 or 16");
+  c->add_flag("--overlap", o->overlap,
+              "Run the RTL top with the passes overlapped (N = 32: 1 or 4 lanes), against the C model likewise");
   c->callback([o] { run_cosim(*o); });
 }
 

@@ -29,6 +29,11 @@ std::vector<int> rtl_lanes(int n) {
   return {1};
 }
 
+std::vector<int> rtl_overlap_lanes(int n) {
+  if (n == 32) return {1, 4};
+  return {};
+}
+
 namespace {
 
 using RtlRun = std::vector<RtlResult> (*)(const hls::TableWords&, const std::vector<RtlFrame>&, const RtlOptions&);
@@ -76,6 +81,21 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
                                       const RtlOptions& opt) {
   if (t.coef_bits != 18 || t.cordic_angles.size() != 16)
     throw std::invalid_argument("cosim: the RTL is built at the default widths (coefficients 18 bits, CORDIC 16)");
+  if (opt.overlap) {
+    // The overlapped tops: N = 32, 1 and 4 lanes, with the GS variant units
+    // (testbench/CMakeLists.txt, NLCWFS_RTL_OVERLAP_TOPS).
+    if (!opt.variant_units)
+      throw std::invalid_argument("cosim: the overlapped RTL models have the GS variant units; run them with "
+                                  "variant_units set, a plain config included");
+    if (t.n == 32 && opt.lanes == 1) return run_rtl_n32vo(t, frames, opt);
+    if (t.n == 32 && opt.lanes == 4) return run_rtl_n32l4vo(t, frames, opt);
+    std::ostringstream s;
+    s << "cosim: no RTL model with the passes overlapped and " << opt.lanes << " lanes for n = " << t.n
+      << "; built lanes at n = " << t.n << ":";
+    for (int l : rtl_overlap_lanes(t.n)) s << " " << l;
+    if (rtl_overlap_lanes(t.n).empty()) s << " none";
+    throw std::invalid_argument(s.str());
+  }
   if (opt.lanes != 1) {
     const RtlRun run = t.n == 32 ? n32_lane_top(opt.lanes, opt.variant_units) : nullptr;
     if (run) return run(t, frames, opt);
@@ -110,20 +130,27 @@ RtlResult run_rtl(const hls::TableWords& t, const std::vector<std::uint16_t>& wo
 }
 
 ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words, bool variant_units,
-                        int lanes) {
+                        int lanes, bool overlap) {
   hls::FixedWidths w;
   hls::KernelFn fn = nullptr;
-  if (lanes == 1) {
+  const bool default_widths = t.coef_bits == 18 && t.cordic_angles.size() == 16;
+  if (overlap) {
+    // The twins of the Vtop32vo and Vtop32l4vo models.
+    if (t.n == 32 && default_widths && variant_units && lanes == 1)
+      fn = &hls::run_kernel<hls::VariantParams<32>::WithOverlap<true>>;
+    if (t.n == 32 && default_widths && variant_units && lanes == 4)
+      fn = &hls::run_kernel<hls::VariantParams<32>::WithLanes<4>::WithOverlap<true>>;
+  } else if (lanes == 1) {
     const hls::KernelInstance* inst = hls::find_instance(t.n, w, variant_units);
     if (inst) fn = inst->fn;
-  } else if (t.n == 32 && t.coef_bits == 18 && t.cordic_angles.size() == 16) {
+  } else if (t.n == 32 && default_widths) {
     // The twins of the Vtop32l<L> and Vtop32l<L>v models.
     fn = n32_lane_kernel(lanes, variant_units);
   }
   if (!fn)
     throw std::invalid_argument("cosim: no C model instance for n = " + std::to_string(t.n) +
                                 (variant_units ? " with the GS variant units" : "") + " at " +
-                                std::to_string(lanes) + " lanes");
+                                std::to_string(lanes) + " lanes" + (overlap ? ", the passes overlapped" : ""));
   hls::KernelRun run;
   run.tables = &t;
   run.words = &words;

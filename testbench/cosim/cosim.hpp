@@ -14,7 +14,8 @@
 //   run_c_model(t, w)   the same frame through hls::reconstruct at the
 //                       default widths (the host's kernel instances); with
 //                       variant_units, hls::VariantParams (the Vtop32v and
-//                       Vtop128 tops)
+//                       Vtop128 tops); with overlap, its WithOverlap<true>
+//                       (the Vtop32vo and Vtop32l4vo tops)
 //   compare(c, r)       bit-exactness: the first differing word, if any
 // Bad input (a short or long frame, start while busy, a bad configuration)
 // is driven through RtlFrame's fields; every run has a cycle budget and
@@ -44,6 +45,9 @@ struct RtlOptions {
   std::string trace_fst;   // a waveform of the run, if set
   bool variant_units = false;  // the top with the GS variant units (n = 32: Vtop32v or Vtop32l4v; n = 128: required)
   int lanes = 1;               // the top with this many lanes (rtl_lanes(): built at n = 32)
+  // The top with the passes overlapped (OverlapPasses, hls::Params::kOverlapPasses;
+  // rtl_overlap_lanes(): built at n = 32 with the GS variant units, which it requires).
+  bool overlap = false;
   // Called every 65536 cycles with (cycles so far, cycle budget).
   std::function<void(std::uint64_t, std::uint64_t)> progress;
 };
@@ -88,6 +92,9 @@ bool rtl_built_for(int n);
 bool rtl_variant_units(int n, bool needed);
 // The lane counts an RTL model is built for at grid size n (1 for every size).
 std::vector<int> rtl_lanes(int n);
+// The lane counts an RTL model with the passes overlapped is built for at n
+// (none but at n = 32).
+std::vector<int> rtl_overlap_lanes(int n);
 
 // Throws std::invalid_argument when no RTL model is built for t.n.
 RtlResult run_rtl(const hls::TableWords& t, const RtlFrame& frame, const RtlOptions& opt = {});
@@ -97,9 +104,10 @@ RtlResult run_rtl(const hls::TableWords& t, const std::vector<std::uint16_t>& wo
 std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                       const RtlOptions& opt = {});
 // lanes: the C model at that many lanes (the same bits, its clocks); built
-// for the lane counts of rtl_lanes.
+// for the lane counts of rtl_lanes. overlap: the C model with the passes
+// overlapped (the same bits, its clocks), the twins of the overlapped tops.
 ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_t>& words,
-                        bool variant_units = false, int lanes = 1);
+                        bool variant_units = false, int lanes = 1, bool overlap = false);
 Comparison compare(const ModelResult& c, const RtlResult& r);
 
 }  // namespace cosim

@@ -28,6 +28,11 @@ std::vector<RtlResult> run_rtl_n32l16(const hls::TableWords& t, const std::vecto
                                       const RtlOptions& opt);
 std::vector<RtlResult> run_rtl_n32l16v(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                        const RtlOptions& opt);
+// The overlapped tops (OverlapPasses), with the GS variant units.
+std::vector<RtlResult> run_rtl_n32vo(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                     const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l4vo(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                       const RtlOptions& opt);
 std::vector<RtlResult> run_rtl_n128(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                     const RtlOptions& opt);
 

@@ -43,6 +43,27 @@ inline TopCase top_case(double d_r0, int oversample, std::uint64_t seed, int max
   return c;
 }
 
+// The same sensor with the default method's configuration (hls/host:
+// host_tables: the tilt start, the pupil-amplitude reset, the relaxed
+// replacement, the escape relaxation), for the tops with the GS variant units.
+// gain_scale > 1 overdrives the detector (words clipped at full scale by the
+// host, hls/host), so that the frame saturates in every pass.
+inline TopCase default_method_case(std::uint64_t seed, int max_iter = 20, double tol_m = GsConfig::kDefaultTol,
+                                   double gain_scale = 1.0) {
+  DesignInput in;
+  in.d_r0 = 4.0;
+  const Design d = paper_rule_design(in);
+  const SensorSetup setup = sensor_from_design(d, in);
+  const Measurement m = simulate_screen_measurement(setup, 1, d.r0, seed);
+  GsConfig cfg;
+  cfg.max_iter = max_iter;
+  cfg.tol = tol_m;
+  TopCase c;
+  c.tables = hls::host_tables(setup, cfg, hls::FixedWidths());
+  c.words = hls::to_detector_words(setup, m.intensities, gain_scale * hls::auto_gain(setup, m.intensities), nullptr);
+  return c;
+}
+
 }  // namespace test
 }  // namespace cosim
 }  // namespace nlcwfs

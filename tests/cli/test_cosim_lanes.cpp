@@ -92,6 +92,41 @@ TEST_F(CosimLanes, TheTiltStartIsBitExactAtFourLanes) {
   EXPECT_EQ(s["cycles_per_frame"].get<long>(), 1125 + 184 + s["iterations"].get<long>() * 10 * (256 + 139) + 12 + 257);
 }
 
+// The passes overlapped (--overlap): the same screen's bits as back to back
+// (so the same residual and loops), a loop of 10 (S + G) clocks with G = d -
+// 2 (N - 1) + 2 (L - 1) = 139 - 62 + 6 = 83 at 4 lanes and 77 at one, the
+// frame the cycle model's, and the latency from it.
+TEST_F(CosimLanes, OverlappedPassesAreBitExactWithTheirClocks) {
+  const Result back = nlcwfs({"cosim", "--json", "--lanes", "4"});
+  ASSERT_EQ(back.rc, 0) << back.err;
+  const json b = json::parse(back.out);
+  for (int lanes : {4, 1}) {
+    const Result r = nlcwfs({"cosim", "--json", "--lanes", std::to_string(lanes), "--overlap"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["bit_exact"], true) << j["first_difference"];
+    EXPECT_EQ(j["overlap"], true);
+    EXPECT_EQ(j["lanes"], lanes);
+    const int s = 1024 / lanes, g = lanes == 4 ? 83 : 77;
+    EXPECT_EQ(j["cycles_per_iteration"], 10 * (s + g));
+    const json& p = j["per_screen"][0];
+    EXPECT_EQ(p["cycles_per_frame"], p["cycles_model_frame"]);
+    EXPECT_EQ(p["cycles_latency"], p["cycles_model_latency"]);
+    EXPECT_EQ(j["rms_wfe_nm"], b["rms_wfe_nm"]);
+    EXPECT_EQ(j["iterations"], b["iterations"]);
+    std::printf("--lanes %d --overlap: %d clocks a loop (back to back at 4 lanes %d), frame latency %.3f us\n", lanes,
+                j["cycles_per_iteration"].get<int>(), b["cycles_per_iteration"].get<int>(),
+                j["frame_latency_us"].get<double>());
+  }
+  EXPECT_EQ(b["overlap"], false);
+}
+
+TEST_F(CosimLanes, RefusesAnOverlappedTopThatIsNotBuilt) {
+  const Result r = nlcwfs({"cosim", "--lanes", "2", "--overlap"});
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_TRUE(contains(r.err, "--lanes 2 --overlap") && contains(r.err, "lanes 1, 4")) << r.err;
+}
+
 TEST_F(CosimLanes, RefusesALaneCountWithoutATop) {
   const Result a = run_nlcwfs({"cosim", "--lanes", "4"}, dir_, dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_EQ(a.rc, 2);
