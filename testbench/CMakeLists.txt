@@ -168,6 +168,22 @@ foreach(top ${NLCWFS_RTL_OVERLAP_TOPS})
   nlcwfs_rtl_split_top(${top})
 endforeach()
 
+# The overlapped tops at N = 128 (one and four lanes, the GS variant units as
+# every N = 128 top), for nlcwfs cosim --overlap on the default
+# configuration and the paper's planes (docs/results.md, "The lanes in the
+# RTL, cosimulated"). Off by default: CI covers the overlap at N = 32.
+option(NLCWFS_RTL_OVERLAP_128 "Also build the N = 128 RTL tops with the passes overlapped (nlcwfs cosim --overlap)" OFF)
+set(NLCWFS_RTL_OVERLAP_128_TOPS "128:7:default_dr8:1:o:1:1" "128:7:default_dr8:1:l4o:4:1")
+set(NLCWFS_RTL_OVERLAP_128_WRAPPERS "")
+if(NLCWFS_RTL_OVERLAP_128)
+  foreach(top ${NLCWFS_RTL_OVERLAP_128_TOPS})
+    nlcwfs_rtl_split_top(${top})
+    string(REPLACE ":" ";" parts ${top})
+    list(GET parts 4 suffix)
+    list(APPEND NLCWFS_RTL_OVERLAP_128_WRAPPERS cosim/rtl_n128${suffix}.cpp)
+  endforeach()
+endif()
+
 # The other lane counts at N = 32 (L = 2, 8, 16, plain and with the GS
 # variant units) for testbench/cosim_all_lanes.sh, issue 11's cosimulation
 # at every L (docs/results.md, "The lanes in the RTL, cosimulated"). Off by
@@ -193,9 +209,12 @@ target_link_libraries(nlcwfs_rtl_tops PUBLIC ZLIB::ZLIB)
 
 add_library(nlcwfs_cosim STATIC cosim/cosim.cpp cosim/rtl_n32.cpp cosim/rtl_n32v.cpp cosim/rtl_n128.cpp)
 target_sources(nlcwfs_cosim PRIVATE cosim/rtl_n32l4.cpp cosim/rtl_n32l4v.cpp cosim/rtl_n32vo.cpp cosim/rtl_n32l4vo.cpp
-                                    ${NLCWFS_RTL_ALL_LANE_WRAPPERS})
+                                    ${NLCWFS_RTL_ALL_LANE_WRAPPERS} ${NLCWFS_RTL_OVERLAP_128_WRAPPERS})
 if(NLCWFS_RTL_ALL_LANES)
   target_compile_definitions(nlcwfs_cosim PRIVATE NLCWFS_RTL_ALL_LANES=1)
+endif()
+if(NLCWFS_RTL_OVERLAP_128)
+  target_compile_definitions(nlcwfs_cosim PRIVATE NLCWFS_RTL_OVERLAP_128=1)
 endif()
 target_include_directories(nlcwfs_cosim PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cosim)
 target_include_directories(nlcwfs_cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)

@@ -29,8 +29,12 @@ std::vector<int> rtl_lanes(int n) {
   return {1};
 }
 
+// N = 32: 1 and 4 lanes in every build; N = 128 with NLCWFS_RTL_OVERLAP_128.
 std::vector<int> rtl_overlap_lanes(int n) {
   if (n == 32) return {1, 4};
+#ifdef NLCWFS_RTL_OVERLAP_128
+  if (n == 128) return {1, 4};
+#endif
   return {};
 }
 
@@ -89,6 +93,10 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
                                   "variant_units set, a plain config included");
     if (t.n == 32 && opt.lanes == 1) return run_rtl_n32vo(t, frames, opt);
     if (t.n == 32 && opt.lanes == 4) return run_rtl_n32l4vo(t, frames, opt);
+#ifdef NLCWFS_RTL_OVERLAP_128
+    if (t.n == 128 && opt.lanes == 1) return run_rtl_n128o(t, frames, opt);
+    if (t.n == 128 && opt.lanes == 4) return run_rtl_n128l4o(t, frames, opt);
+#endif
     std::ostringstream s;
     s << "cosim: no RTL model with the passes overlapped and " << opt.lanes << " lanes for n = " << t.n
       << "; built lanes at n = " << t.n << ":";
@@ -140,6 +148,12 @@ ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_
       fn = &hls::run_kernel<hls::VariantParams<32>::WithOverlap<true>>;
     if (t.n == 32 && default_widths && variant_units && lanes == 4)
       fn = &hls::run_kernel<hls::VariantParams<32>::WithLanes<4>::WithOverlap<true>>;
+#ifdef NLCWFS_RTL_OVERLAP_128
+    if (t.n == 128 && default_widths && variant_units && lanes == 1)
+      fn = &hls::run_kernel<hls::VariantParams<128>::WithOverlap<true>>;
+    if (t.n == 128 && default_widths && variant_units && lanes == 4)
+      fn = &hls::run_kernel<hls::VariantParams<128>::WithLanes<4>::WithOverlap<true>>;
+#endif
   } else if (lanes == 1) {
     const hls::KernelInstance* inst = hls::find_instance(t.n, w, variant_units);
     if (inst) fn = inst->fn;

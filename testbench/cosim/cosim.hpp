@@ -15,7 +15,7 @@
 //                       default widths (the host's kernel instances); with
 //                       variant_units, hls::VariantParams (the Vtop32v and
 //                       Vtop128 tops); with overlap, its WithOverlap<true>
-//                       (the Vtop32vo and Vtop32l4vo tops)
+//                       (the Vtop32vo, Vtop32l4vo, Vtop128o, Vtop128l4o tops)
 //   compare(c, r)       bit-exactness: the first differing word, if any
 // Bad input (a short or long frame, start while busy, a bad configuration)
 // is driven through RtlFrame's fields; every run has a cycle budget and
@@ -46,7 +46,8 @@ struct RtlOptions {
   bool variant_units = false;  // the top with the GS variant units (n = 32: Vtop32v or Vtop32l4v; n = 128: required)
   int lanes = 1;               // the top with this many lanes (rtl_lanes(): built at n = 32)
   // The top with the passes overlapped (OverlapPasses, hls::Params::kOverlapPasses;
-  // rtl_overlap_lanes(): built at n = 32 with the GS variant units, which it requires).
+  // rtl_overlap_lanes(): built at n = 32, and at n = 128 with NLCWFS_RTL_OVERLAP_128,
+  // with the GS variant units, which it requires).
   bool overlap = false;
   // Called every 65536 cycles with (cycles so far, cycle budget).
   std::function<void(std::uint64_t, std::uint64_t)> progress;
@@ -93,7 +94,7 @@ bool rtl_variant_units(int n, bool needed);
 // The lane counts an RTL model is built for at grid size n (1 for every size).
 std::vector<int> rtl_lanes(int n);
 // The lane counts an RTL model with the passes overlapped is built for at n
-// (none but at n = 32).
+// (1 and 4 at n = 32, and at n = 128 with NLCWFS_RTL_OVERLAP_128; none else).
 std::vector<int> rtl_overlap_lanes(int n);
 
 // Throws std::invalid_argument when no RTL model is built for t.n.
