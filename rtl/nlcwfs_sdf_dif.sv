@@ -148,6 +148,8 @@ module nlcwfs_sdf_dif #(
   assign primed_x = restart ? 1'b0 : primed_q;
   assign second   = pos_x[PosW-1];
   assign junk     = ~(second | primed_x);      // a first-half output before L were seen
+  logic zero;  // junk is emitted as zero in token mode (back to back it is not valid)
+  assign zero     = Tokens & junk;
   // first_o: the output of the first second-half sample after a restart,
   // whose tag is the first token's (not any output after clear_i: junk may
   // reach a stage before the first token does).
@@ -231,8 +233,8 @@ module nlcwfs_sdf_dif #(
     // Multiplier operand: first half the stored difference, second half u + v;
     // a junk token's is zero, so its product is zero and never saturates.
     logic [LW-1:0] a_re, a_im;
-    assign a_re = junk ? '0 : second ? $unsigned(sum_re) : $unsigned(rd_re);
-    assign a_im = junk ? '0 : second ? $unsigned(sum_im) : $unsigned(rd_im);
+    assign a_re = zero ? '0 : second ? $unsigned(sum_re) : $unsigned(rd_re);
+    assign a_im = zero ? '0 : second ? $unsigned(sum_im) : $unsigned(rd_im);
 
     // Output valid (every token with Tokens; else second half always, first
     // half once L samples were seen) travels with the product, and so does
@@ -367,8 +369,8 @@ module nlcwfs_sdf_dif #(
       end else begin
         valid_o   <= valid_i & (Tokens | ~junk);
         first_o   <= first_in;
-        y_re_o    <= second ? y_re : junk ? '0 : rd[2*W-1:W];
-        y_im_o    <= second ? y_im : junk ? '0 : rd[W-1:0];
+        y_re_o    <= second ? y_re : zero ? '0 : rd[2*W-1:W];
+        y_im_o    <= second ? y_im : zero ? '0 : rd[W-1:0];
         sat_cnt_o <= (valid_i & second) ? sat_now : 3'd0;
       end
     end

@@ -205,8 +205,9 @@ module nlcwfs_sdf_dit #(
       else if (clear_i) primed_q <= 1'b0;
       else if (b_valid) primed_q <= primed_x | b_second;
     end
-    logic junk;  // a first-half output before L were seen
+    logic junk, zero;  // a first-half output before L were seen; emitted as zero in token mode
     assign junk = ~(b_second | primed_x);
+    assign zero = Tokens & junk;
     // first_o: the first second-half output after a restart (its tag is the
     // first token's), not any after clear_i.
     logic pend_q;
@@ -288,8 +289,8 @@ module nlcwfs_sdf_dit #(
       end else begin
         valid_o   <= b_valid & (Tokens | ~junk);
         first_o   <= b_valid & b_second & (b_restart | pend_q);
-        y_re_o    <= b_second ? y_re : junk ? '0 : rd_q[2*W-1:W];
-        y_im_o    <= b_second ? y_im : junk ? '0 : rd_q[W-1:0];
+        y_re_o    <= b_second ? y_re : zero ? '0 : rd_q[2*W-1:W];
+        y_im_o    <= b_second ? y_im : zero ? '0 : rd_q[W-1:0];
         sat_cnt_o <= (b_valid & b_second) ? sat_now : 3'd0;
       end
     end
@@ -306,8 +307,9 @@ module nlcwfs_sdf_dit #(
       else if (clear_i) primed_q <= 1'b0;
       else if (valid_i) primed_q <= primed_x | second;
     end
-    logic junk;  // a first-half output before L were seen
+    logic junk, zero;  // a first-half output before L were seen; emitted as zero in token mode
     assign junk = ~(second | primed_x);
+    assign zero = Tokens & junk;
     logic pend_q;  // first_o, as in the twiddle stage
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) pend_q <= 1'b0;
@@ -386,8 +388,8 @@ module nlcwfs_sdf_dit #(
       end else begin
         valid_o   <= valid_i & (Tokens | ~junk);
         first_o   <= valid_i & second & (restart | pend_q);
-        y_re_o    <= second ? y_re : junk ? '0 : rd[2*W-1:W];
-        y_im_o    <= second ? y_im : junk ? '0 : rd[W-1:0];
+        y_re_o    <= second ? y_re : zero ? '0 : rd[2*W-1:W];
+        y_im_o    <= second ? y_im : zero ? '0 : rd[W-1:0];
         sat_cnt_o <= (valid_i & second) ? sat_now : 3'd0;
       end
     end
