@@ -185,7 +185,7 @@ if(NLCWFS_RTL_OVERLAP_128)
 endif()
 
 # The other lane counts at N = 32 (L = 2, 8, 16, plain and with the GS
-# variant units) for testbench/cosim_all_lanes.sh, issue 11's cosimulation
+# variant units, and with the units and the passes overlapped) for testbench/cosim_all_lanes.sh, issue 11's cosimulation
 # at every L (docs/results.md, "The lanes in the RTL, cosimulated"). Off by
 # default: CI covers L = 1 and 4. Their generated C++ grows with L (26 MB
 # at L = 16 without waveforms, its clocked functions up to 9,500 lines), and
@@ -194,7 +194,8 @@ endif()
 # double the code).
 option(NLCWFS_RTL_ALL_LANES "Also build the N = 32 RTL tops with 2, 8 and 16 lanes (nlcwfs cosim --lanes)" OFF)
 set(NLCWFS_RTL_ALL_LANE_TOPS "32:5:default_dr4:0:l2:2" "32:5:default_dr4:1:l2v:2" "32:5:default_dr4:0:l8:8"
-                             "32:5:default_dr4:1:l8v:8" "32:5:default_dr4:0:l16:16" "32:5:default_dr4:1:l16v:16")
+                             "32:5:default_dr4:1:l8v:8" "32:5:default_dr4:0:l16:16" "32:5:default_dr4:1:l16v:16"
+                             "32:5:default_dr4:1:l2vo:2:1" "32:5:default_dr4:1:l8vo:8:1" "32:5:default_dr4:1:l16vo:16:1")
 set(NLCWFS_RTL_ALL_LANE_WRAPPERS "")
 if(NLCWFS_RTL_ALL_LANES)
   foreach(top ${NLCWFS_RTL_ALL_LANE_TOPS})

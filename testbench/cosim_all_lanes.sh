@@ -5,7 +5,9 @@
 # N = 32 design of the tests, tests/cli/cli_test_util.hpp kN32Dr4: D/r0 = 4
 # at --n 32, a 30 px detector, its four planes) for both GS
 # methods (the default, on the tops with the variant units; the plain loop,
-# --pupil-amplitude off --relax 1 --escape-ratio 0 --start flat, on the plain tops). Checks every screen
+# --pupil-amplitude off --relax 1 --escape-ratio 0 --start flat, on the plain tops), and the default
+# method with the passes overlapped (--overlap, the tops with the units and
+# OverlapPasses: docs/architecture.md, "Overlapped passes in the RTL"). Checks every screen
 # bit-exact and the RTL's frame and latency clocks equal to the cycle
 # model's; prints a table (docs/results.md, "The lanes in the RTL,
 # cosimulated") and exits 1 if any check fails.
@@ -41,7 +43,7 @@ nice -n 10 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DNLCWFS_RTL_
   > "$logs/configure.log" 2>&1 || { cat "$logs/configure.log" >&2; exit 1; }
 
 # The top of L lanes: Vtop32 (L = 1) or Vtop32l<L>, with a "v" for the
-# variant units.
+# variant units and "vo" for them and the passes overlapped.
 top_name() {
   if [ "$1" = 1 ]; then echo "Vtop32$2"; else echo "Vtop32l$1$2"; fi
 }
@@ -78,7 +80,7 @@ build_nlcwfs() {
 build_nlcwfs first
 if [ "${NLCWFS_COMPILE_TIMES:-1}" != 0 ]; then
   for l in "${lanes_list[@]}"; do
-    for v in "" v; do compile_top "$(top_name "$l" "$v")"; done
+    for v in "" v vo; do compile_top "$(top_name "$l" "$v")"; done
   done
   build_nlcwfs relink
 fi
@@ -113,7 +115,7 @@ exact = sum(1 for x in s if x["bit_exact"])
 clocks = sum(1 for x in s if x["cycles_per_frame"] == x["cycles_model_frame"]
              and x["cycles_latency"] == x["cycles_model_latency"])
 ok = (j["bit_exact"] and exact == len(s) and clocks == len(s) and j["lanes"] == int(l)
-      and j["variant_units"] == (top.endswith("v")))
+      and j["variant_units"] == ("v" in top[len("Vtop32"):]) and j["overlap"] == top.endswith("o"))
 print(f"| {l} | {method} ({top}) | {exact} / {len(s)} | {clocks} / {len(s)} | {j['cycles_per_iteration']:,} | "
       f"{j['bound_cycles_per_iteration']:,.0f} | {j['ratio_to_bound']:.4f} | {j['iterations']:g} | "
       f"{j['frame_latency_us']:.1f} | {float(end) - float(start):.1f} | {cpu} / {wall} |")
@@ -125,6 +127,7 @@ EOF
 for l in "${lanes_list[@]}"; do
   cosim_row "$l" default "$(top_name "$l" v)"
   cosim_row "$l" plain "$(top_name "$l" "")" --pupil-amplitude off --relax 1 --escape-ratio 0 --start flat
+  cosim_row "$l" overlapped "$(top_name "$l" vo)" --overlap
 done
 
 echo "N = 32, P = 4 (nlcwfs cosim ${config[*]} --screens $screens), 250 MHz assumed; compile: the top's generated C++, CPU s / wall s"

@@ -29,9 +29,14 @@ std::vector<int> rtl_lanes(int n) {
   return {1};
 }
 
-// N = 32: 1 and 4 lanes in every build; N = 128 with NLCWFS_RTL_OVERLAP_128.
+// N = 32: 1 and 4 lanes in every build, 2, 8 and 16 with NLCWFS_RTL_ALL_LANES;
+// N = 128: 1 and 4 with NLCWFS_RTL_OVERLAP_128.
 std::vector<int> rtl_overlap_lanes(int n) {
+#ifdef NLCWFS_RTL_ALL_LANES
+  if (n == 32) return {1, 2, 4, 8, 16};
+#else
   if (n == 32) return {1, 4};
+#endif
 #ifdef NLCWFS_RTL_OVERLAP_128
   if (n == 128) return {1, 4};
 #endif
@@ -93,6 +98,11 @@ std::vector<RtlResult> run_rtl_frames(const hls::TableWords& t, const std::vecto
                                   "variant_units set, a plain config included");
     if (t.n == 32 && opt.lanes == 1) return run_rtl_n32vo(t, frames, opt);
     if (t.n == 32 && opt.lanes == 4) return run_rtl_n32l4vo(t, frames, opt);
+#ifdef NLCWFS_RTL_ALL_LANES
+    if (t.n == 32 && opt.lanes == 2) return run_rtl_n32l2vo(t, frames, opt);
+    if (t.n == 32 && opt.lanes == 8) return run_rtl_n32l8vo(t, frames, opt);
+    if (t.n == 32 && opt.lanes == 16) return run_rtl_n32l16vo(t, frames, opt);
+#endif
 #ifdef NLCWFS_RTL_OVERLAP_128
     if (t.n == 128 && opt.lanes == 1) return run_rtl_n128o(t, frames, opt);
     if (t.n == 128 && opt.lanes == 4) return run_rtl_n128l4o(t, frames, opt);
@@ -148,6 +158,14 @@ ModelResult run_c_model(const hls::TableWords& t, const std::vector<std::uint16_
       fn = &hls::run_kernel<hls::VariantParams<32>::WithOverlap<true>>;
     if (t.n == 32 && default_widths && variant_units && lanes == 4)
       fn = &hls::run_kernel<hls::VariantParams<32>::WithLanes<4>::WithOverlap<true>>;
+#ifdef NLCWFS_RTL_ALL_LANES
+    if (t.n == 32 && default_widths && variant_units && lanes == 2)
+      fn = &hls::run_kernel<hls::VariantParams<32>::WithLanes<2>::WithOverlap<true>>;
+    if (t.n == 32 && default_widths && variant_units && lanes == 8)
+      fn = &hls::run_kernel<hls::VariantParams<32>::WithLanes<8>::WithOverlap<true>>;
+    if (t.n == 32 && default_widths && variant_units && lanes == 16)
+      fn = &hls::run_kernel<hls::VariantParams<32>::WithLanes<16>::WithOverlap<true>>;
+#endif
 #ifdef NLCWFS_RTL_OVERLAP_128
     if (t.n == 128 && default_widths && variant_units && lanes == 1)
       fn = &hls::run_kernel<hls::VariantParams<128>::WithOverlap<true>>;

@@ -33,6 +33,13 @@ std::vector<RtlResult> run_rtl_n32vo(const hls::TableWords& t, const std::vector
                                      const RtlOptions& opt);
 std::vector<RtlResult> run_rtl_n32l4vo(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                        const RtlOptions& opt);
+// Built with NLCWFS_RTL_ALL_LANES only.
+std::vector<RtlResult> run_rtl_n32l2vo(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                       const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l8vo(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                       const RtlOptions& opt);
+std::vector<RtlResult> run_rtl_n32l16vo(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
+                                        const RtlOptions& opt);
 // Built with NLCWFS_RTL_OVERLAP_128 only.
 std::vector<RtlResult> run_rtl_n128o(const hls::TableWords& t, const std::vector<RtlFrame>& frames,
                                      const RtlOptions& opt);
