@@ -129,8 +129,9 @@ struct Params {
   using WithLanes = Params<N_, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, L, OverlapPasses>;
   // Overlapped passes (hls/pass.hpp, docs/architecture.md section 8): the
   // next pass starts as soon as every pixel it reads has been written,
-  // instead of after the last write of the pass before. The C model only:
-  // the RTL (rtl/) runs the passes back to back, kOverlapPasses false.
+  // instead of after the last write of the pass before. The RTL top's
+  // twin is its OverlapPasses parameter (rtl/nlcwfs_top.sv); both default
+  // to back to back, kOverlapPasses false.
   static constexpr bool kOverlapPasses = OverlapPasses;
   template <bool O>
   using WithOverlap = Params<N_, DataBits, CoefBits, CordicIters, FwdGrow, InvGrow, VariantUnits, Lanes, O>;
