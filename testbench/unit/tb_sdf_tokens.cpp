@@ -141,49 +141,63 @@ class RtlTok {
   std::unique_ptr<M> m_;
 };
 
+// What both references share: the tag of an input token (its slot the
+// parity of its pass; junk after a pass belongs to it, as the C model's
+// reader tags it), the events of each slot, and the raw output words.
+class RefTokens {
+ public:
+  std::uint64_t sat(int slot) const { return sat_[slot].count(); }
+
+ protected:
+  hls::Tag tag_of(const Tok& t) {
+    if (t.first) slot_ = static_cast<std::uint8_t>(t.pass & 1);
+    hls::Tag tag;
+    tag.real = t.pass >= 0;
+    tag.first = t.first;
+    tag.slot = slot_;
+    return tag;
+  }
+  hls::SlotCounters counters() { return hls::SlotCounters{{&sat_[0], &sat_[1]}}; }
+  template <class T>
+  static bool out(const hls::Tagged<T>& o, std::int64_t& yre, std::int64_t& yim, hls::Tag& ty) {
+    yre = static_cast<std::int64_t>(nlcwfs::raw_bits(o.v.re));
+    yim = static_cast<std::int64_t>(nlcwfs::raw_bits(o.v.im));
+    ty = o.tag;
+    return true;
+  }
+
+ private:
+  SaturationCounter sat_[2];
+  std::uint8_t slot_ = 0;
+};
+
 // The C model's tagged stage with its latency line: one call per cycle.
 template <class P, class Stage>
-class RefTagged {
+class RefTagged : public RefTokens {
  public:
-  explicit RefTagged(const hls::CoefC<P>* tw) : tw_(tw) {
-    stage_.reset();
-    sat_[0] = &s0_;
-    sat_[1] = &s1_;
-  }
+  explicit RefTagged(const hls::CoefC<P>* tw) : tw_(tw) { stage_.reset(); }
   // Returns true with the output visible next cycle.
   bool step(const Tok& t, std::int64_t& yre, std::int64_t& yim, hls::Tag& ty) {
     hls::Tagged<typename Stage::Out> y;
     if (t.valid) {
       using InW = typename Stage::InW;
       const typename Stage::In x(nlcwfs::from_raw<InW>(t.re), nlcwfs::from_raw<InW>(t.im));
-      hls::Tag tag;
-      tag.real = t.pass >= 0;
-      tag.first = t.first;
-      if (t.first) slot_ = static_cast<std::uint8_t>(t.pass & 1);
-      tag.slot = slot_;  // junk after a pass belongs to it (the C model's reader does so)
-      stage_.process(x, tag, tw_, y.v, y.tag, sat_[tag.slot]);
+      const hls::Tag tag = tag_of(t);
+      stage_.process(x, tag, tw_, y.v, y.tag, &counters().of(tag));
     }
     hls::Tagged<typename Stage::Out> o;
-    if (!line_.shift(t.valid, y, o)) return false;
-    yre = static_cast<std::int64_t>(nlcwfs::raw_bits(o.v.re));
-    yim = static_cast<std::int64_t>(nlcwfs::raw_bits(o.v.im));
-    ty = o.tag;
-    return true;
+    return line_.shift(t.valid, y, o) && out(o, yre, yim, ty);
   }
-  std::uint64_t sat(int slot) const { return slot == 0 ? s0_.count() : s1_.count(); }
 
  private:
   const hls::CoefC<P>* tw_;
   Stage stage_;
   hls::LatencyLine<hls::Tagged<typename Stage::Out>, Stage::kExtraLatency> line_;
-  SaturationCounter s0_, s1_;
-  SaturationCounter* sat_[2];
-  std::uint8_t slot_ = 0;
 };
 
 // The C model's chain (hls/sdf_chain.hpp).
 template <class P, class Chain>
-class RefChainTagged {
+class RefChainTagged : public RefTokens {
  public:
   explicit RefChainTagged(const hls::CoefC<P>* tw) : tw_(tw) { chain_.reset(); }
   bool step(const Tok& t, std::int64_t& yre, std::int64_t& yim, hls::Tag& ty) {
@@ -191,28 +205,16 @@ class RefChainTagged {
       hls::Tagged<typename Chain::In> x;
       using InW = std::decay_t<decltype(std::declval<typename Chain::In>().re)>;
       x.v = typename Chain::In(nlcwfs::from_raw<InW>(t.re), nlcwfs::from_raw<InW>(t.im));
-      x.tag.real = t.pass >= 0;
-      x.tag.first = t.first;
-      if (t.first) slot_ = static_cast<std::uint8_t>(t.pass & 1);
-      x.tag.slot = slot_;
+      x.tag = tag_of(t);
       chain_.in.put(x);
     }
-    hls::SlotCounters sc{{&s0_, &s1_}};
-    chain_.step(tw_, sc);
-    if (!chain_.out().valid()) return false;
-    const auto o = chain_.out().take();
-    yre = static_cast<std::int64_t>(nlcwfs::raw_bits(o.v.re));
-    yim = static_cast<std::int64_t>(nlcwfs::raw_bits(o.v.im));
-    ty = o.tag;
-    return true;
+    chain_.step(tw_, counters());
+    return chain_.out().valid() && out(chain_.out().take(), yre, yim, ty);
   }
-  std::uint64_t sat(int slot) const { return slot == 0 ? s0_.count() : s1_.count(); }
 
  private:
   const hls::CoefC<P>* tw_;
   Chain chain_;
-  SaturationCounter s0_, s1_;
-  std::uint8_t slot_ = 0;
 };
 
 struct RunStats {
